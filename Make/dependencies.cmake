@@ -1,0 +1,17 @@
+# Dependency discovery, all from Debian packages (see Make/debianPackages).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(VTK 9 REQUIRED COMPONENTS
+    CommonCore CommonDataModel IOXML IOGeometry FiltersModeling FiltersCore)
+find_package(GTest REQUIRED)
+
+# SuiteSparse (CHOLMOD) and hypre ship no CMake configs on Debian: locate headers and libraries.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
+
+find_program(DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DEBIAN_PYTHON)
+    message(FATAL_ERROR "Debian's /usr/bin/python3 (with python3-vtk9) is needed by the tests")
+endif()

@@ -1,0 +1,3 @@
+# Libraries depend downwards only: core <- particles <- (isph, dem, porosityModels) <- coupling.
+add_subdirectory(core)
+add_subdirectory(particles)

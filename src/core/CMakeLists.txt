@@ -1,0 +1,21 @@
+configure_file(global/version.H.in ${CMAKE_CURRENT_BINARY_DIR}/version.H)
+
+sphdem_library(core
+    SOURCES
+        error/FatalError.C
+        fileOps/fileOps.C
+        dictionary/Token.C
+        dictionary/Tokenizer.C
+        dictionary/ValueReader.C
+        dictionary/Entry.C
+        dictionary/Dictionary.C
+        dictionary/DictionaryParser.C
+        runTimeSelection/RunTimeSelection.C
+        global/ArgList.C
+        time/Time.C
+        profiling/PhaseTimers.C
+    DEPENDS
+        Eigen3::Eigen
+        OpenMP::OpenMP_CXX
+)
+target_include_directories(core PUBLIC ${CMAKE_CURRENT_BINARY_DIR})

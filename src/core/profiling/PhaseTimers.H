@@ -1,0 +1,51 @@
+#pragma once
+// Wall time per phase of a run (neighbour search, pressure solve, DEM, output, ...), reported as a
+// table at the end of every program: users see what a run costs and where.
+
+#include <chrono>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace sphdem
+{
+
+class PhaseTimers
+{
+public:
+    using Clock = std::chrono::steady_clock;
+
+    // Index of a phase (created on first use); keep the index to avoid lookups in the time loop.
+    std::size_t phase(const std::string& name);
+    void add(std::size_t phase, double seconds) { phases_[phase].seconds += seconds, ++phases_[phase].calls; }
+    double seconds(const std::string& name) const;
+
+    // Table of phases with seconds, share of the total and calls; `total` is the run's wall time.
+    void report(std::ostream& os, double total) const;
+
+    // Adds the lifetime of the scope to a phase.
+    class Scope
+    {
+    public:
+        Scope(PhaseTimers& timers, std::size_t phase) : timers_(timers), phase_(phase), start_(Clock::now()) {}
+        ~Scope() { timers_.add(phase_, std::chrono::duration<double>(Clock::now() - start_).count()); }
+        Scope(const Scope&) = delete;
+        Scope& operator=(const Scope&) = delete;
+
+    private:
+        PhaseTimers& timers_;
+        std::size_t phase_;
+        Clock::time_point start_;
+    };
+
+private:
+    struct Phase
+    {
+        std::string name;
+        double seconds = 0;
+        long calls = 0;
+    };
+    std::vector<Phase> phases_;
+};
+
+}  // namespace sphdem

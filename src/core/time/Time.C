@@ -1,0 +1,256 @@
+#include "Time.H"
+#include "error/FatalError.H"
+#include "runTimeSelection/RunTimeSelection.H"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace sphdem
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+const auto positive = [](double v) { return v > 0; };
+}
+
+Time::Time(const fs::path& caseDir)
+    : caseDir_(caseDir), controlDictPath_(caseDir / "system" / "controlDict"),
+      clockStart_(std::chrono::steady_clock::now()), cpuStart_(std::clock())
+{
+    controlDict_ = Dictionary::read(controlDictPath_);
+    controlDictTime_ = fs::last_write_time(controlDictPath_);
+    readSettings(controlDict_);
+
+    startFrom_ = selectNamedOrDefault<StartFrom>(controlDict_, "startFrom",
+        {{"firstTime", StartFrom::firstTime}, {"startTime", StartFrom::startTime}, {"latestTime", StartFrom::latestTime}},
+        "startFrom", StartFrom::startTime);
+    const auto times = timeDirectories(caseDir_);
+    switch (startFrom_)
+    {
+        case StartFrom::startTime: startTime_ = controlDict_.get<double>("startTime"); break;
+        case StartFrom::firstTime:
+            if (times.empty()) throw FatalError(controlDictPath_.string(), 0, "startFrom firstTime: the case has no time directory");
+            startTime_ = times.front().first;
+            break;
+        case StartFrom::latestTime:
+            startTime_ = times.empty() ? controlDict_.getOrDefault<double>("startTime", 0.0) : times.back().first;
+            break;
+    }
+    if (endTime_ < startTime_)
+        throw FatalError(controlDictPath_.string(), controlDict_.find("endTime")->line,
+                         "entry 'endTime': expected endTime >= start time " + timeName(startTime_) + ", found "
+                             + timeName(endTime_));
+    value_ = startTime_;
+    deltaT0_ = deltaT_;
+}
+
+void Time::readSettings(const Dictionary& d)
+{
+    endTime_ = d.get<double>("endTime");
+    deltaT_ = d.getChecked<double>("deltaT", positive, "a time step > 0");
+    writeControl_ = selectNamedOrDefault<WriteControl>(d, "writeControl",
+        {{"timeStep", WriteControl::timeStep}, {"runTime", WriteControl::runTime},
+         {"adjustableRunTime", WriteControl::adjustableRunTime}, {"adjustable", WriteControl::adjustableRunTime},
+         {"clockTime", WriteControl::clockTime}, {"cpuTime", WriteControl::cpuTime}},
+        "writeControl", WriteControl::timeStep);
+    writeInterval_ = d.getChecked<double>("writeInterval", positive, "an interval > 0");
+    if (writeControl_ == WriteControl::timeStep && writeInterval_ != std::floor(writeInterval_))
+        throw FatalError(d.file(), d.find("writeInterval")->line,
+                         "entry 'writeInterval': writeControl timeStep expects a whole number of steps");
+    stopAt_ = selectNamedOrDefault<StopAt>(d, "stopAt",
+        {{"endTime", StopAt::endTime}, {"writeNow", StopAt::writeNow}, {"noWriteNow", StopAt::noWriteNow},
+         {"nextWrite", StopAt::nextWrite}},
+        "stopAt", StopAt::endTime);
+    writeFormat_ = selectNamedOrDefault<WriteFormat>(d, "writeFormat",
+        {{"ascii", WriteFormat::ascii}, {"binary", WriteFormat::binary}}, "writeFormat", WriteFormat::ascii);
+    adjustTimeStep_ = d.getOrDefault<bool>("adjustTimeStep", false);
+    maxCo_ = d.getCheckedOrDefault<double>("maxCo", 0.2, positive, "a Courant number > 0");
+    maxDeltaT_ = d.getCheckedOrDefault<double>("maxDeltaT", std::numeric_limits<double>::max(), positive,
+                                               "a time step > 0");
+    writePrecision_ = int(d.getCheckedOrDefault<label>("writePrecision", 6, [](label p) { return p > 0 && p <= 17; },
+                                                       "a precision from 1 to 17"));
+    timePrecision_ = int(d.getCheckedOrDefault<label>("timePrecision", 6, [](label p) { return p > 0 && p <= 17; },
+                                                      "a precision from 1 to 17"));
+    purgeWrite_ = int(d.getCheckedOrDefault<label>("purgeWrite", 0, [](label p) { return p >= 0; }, "a count >= 0"));
+    runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
+}
+
+std::string Time::timeName(double t) const
+{
+    // OpenFOAM's general format with timePrecision digits; exact zero is "0".
+    std::ostringstream os;
+    os << std::setprecision(timePrecision_) << (std::abs(t) < 1e-300 ? 0.0 : t);
+    return os.str();
+}
+
+std::vector<std::pair<double, std::string>> Time::timeDirectories(const fs::path& caseDir)
+{
+    std::vector<std::pair<double, std::string>> times;
+    if (!fs::is_directory(caseDir)) return times;
+    for (const auto& item : fs::directory_iterator(caseDir))
+    {
+        if (!item.is_directory()) continue;
+        const std::string name = item.path().filename().string();
+        double value = 0;
+        const auto r = std::from_chars(name.data(), name.data() + name.size(), value);
+        if (r.ec == std::errc() && r.ptr == name.data() + name.size()) times.emplace_back(value, name);
+    }
+    std::sort(times.begin(), times.end());
+    return times;
+}
+
+bool Time::readIfModified()
+{
+    if (!runTimeModifiable_) return false;
+    std::error_code ec;
+    const auto stamp = fs::last_write_time(controlDictPath_, ec);
+    if (ec || stamp == controlDictTime_) return false;
+    controlDictTime_ = stamp;
+    try
+    {
+        Dictionary fresh = Dictionary::read(controlDictPath_);
+        const double oldDeltaT = deltaT_;
+        readSettings(fresh);
+        if (adjustTimeStep_) deltaT_ = oldDeltaT;  // the solver keeps control of the step
+        controlDict_ = std::move(fresh);
+        std::cout << "Re-reading object controlDict from file " << controlDictPath_.string() << '\n';
+        return true;
+    }
+    catch (const FatalError& e)
+    {
+        // A typo in a running case must not kill hours of work: keep the previous settings.
+        warning(std::string(e.what()) + "\n    keeping the previous controlDict settings");
+        return false;
+    }
+}
+
+bool Time::running() const
+{
+    if (stopRequested_) return false;
+    return value_ < endTime_ - 0.5 * deltaT_ * 1e-6 - 1e-12 * std::abs(endTime_);
+}
+
+bool Time::loop()
+{
+    readIfModified();
+    if (stopAt_ == StopAt::noWriteNow || !running()) return false;
+    advance();
+    // writeNow: finish this step with a write, then stop.
+    if (stopAt_ == StopAt::writeNow) writeAndStop();
+    return true;
+}
+
+void Time::advance()
+{
+    deltaT0_ = deltaT_;
+    value_ += deltaT_;
+    ++timeIndex_;
+    writeTime_ = false;
+    switch (writeControl_)
+    {
+        case WriteControl::timeStep:
+            writeTime_ = (timeIndex_ - startTimeIndex_) % long(writeInterval_) == 0;
+            break;
+        case WriteControl::runTime:
+        case WriteControl::adjustableRunTime:
+        {
+            const long index = long(std::floor((value_ - startTime_ + 0.5 * deltaT_) / writeInterval_));
+            if (index > writeTimeIndex_)
+            {
+                writeTime_ = true;
+                writeTimeIndex_ = index;
+            }
+            break;
+        }
+        case WriteControl::clockTime:
+        case WriteControl::cpuTime:
+        {
+            const double elapsed = writeControl_ == WriteControl::clockTime ? elapsedClockTime() : elapsedCpuTime();
+            const long index = long(std::floor(elapsed / writeInterval_));
+            if (index > writeTimeIndex_)
+            {
+                writeTime_ = true;
+                writeTimeIndex_ = index;
+            }
+            break;
+        }
+    }
+    // The last step always writes, so that every finished run can be continued.
+    if (!running()) writeTime_ = true;
+    if (stopAt_ == StopAt::nextWrite && writeTime_) stopRequested_ = true;
+    if (stopRequested_) writeTime_ = true;
+}
+
+void Time::writeAndStop()
+{
+    stopRequested_ = true;
+    writeTime_ = true;
+}
+
+void Time::setDeltaT(double stableDeltaT)
+{
+    if (!(stableDeltaT > 0) || !std::isfinite(stableDeltaT))
+        throw FatalError("time step " + std::to_string(stableDeltaT) + " proposed at t = " + timeName()
+                         + " is not a positive finite number");
+    if (adjustTimeStep_)
+        deltaT_ = std::min({stableDeltaT, 1.2 * deltaT_, maxDeltaT_});
+    else
+        deltaT_ = std::min(deltaT_, stableDeltaT);
+    adjustToWriteTimes();
+}
+
+void Time::adjustToWriteTimes()
+{
+    if (adjustTimeStep_ && writeControl_ == WriteControl::adjustableRunTime)
+    {
+        const double toNextWrite = std::max(0.0, (writeTimeIndex_ + 1) * writeInterval_ - (value_ - startTime_));
+        const double steps = toNextWrite / deltaT_ - 1e-10;
+        if (steps < 1e15)
+        {
+            const double stepsToWrite = std::floor(steps) + 1;
+            deltaT_ = toNextWrite / stepsToWrite;
+        }
+    }
+    // Land exactly on endTime instead of overshooting it by a fraction of a step.
+    const double toEnd = endTime_ - value_;
+    if (toEnd > 0 && deltaT_ > toEnd) deltaT_ = toEnd;
+    else if (toEnd > 0 && deltaT_ > 0.5 * toEnd && deltaT_ < toEnd) deltaT_ = 0.5 * toEnd;
+}
+
+void Time::recordWrite(const std::string& name)
+{
+    writtenTimes_.push_back(name);
+    if (purgeWrite_ > 0)
+    {
+        while (long(writtenTimes_.size()) > purgeWrite_)
+        {
+            fs::remove_all(caseDir_ / writtenTimes_.front());
+            writtenTimes_.pop_front();
+        }
+    }
+}
+
+double Time::elapsedClockTime() const
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart_).count();
+}
+
+double Time::elapsedCpuTime() const
+{
+    return double(std::clock() - cpuStart_) / CLOCKS_PER_SEC;
+}
+
+void Time::printExecutionTime(std::ostream& os) const
+{
+    os << "ExecutionTime = " << std::setprecision(6) << elapsedCpuTime() << " s  ClockTime = "
+       << std::llround(elapsedClockTime()) << " s\n\n";
+}
+
+}  // namespace sphdem

@@ -1,0 +1,110 @@
+#pragma once
+// Simulation time driven by system/controlDict with OpenFOAM's meaning of every entry:
+// startFrom, startTime, stopAt, endTime, deltaT, adjustTimeStep, maxCo, maxDeltaT, writeControl,
+// writeInterval, purgeWrite, writeFormat, writePrecision, timePrecision, runTimeModifiable.
+
+#include "dictionary/Dictionary.H"
+
+#include <chrono>
+#include <ctime>
+#include <deque>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace sphdem
+{
+
+class Time
+{
+public:
+    enum class StartFrom { firstTime, startTime, latestTime };
+    enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
+    enum class WriteControl { timeStep, runTime, adjustableRunTime, clockTime, cpuTime };
+    enum class WriteFormat { ascii, binary };
+
+    // Reads <caseDir>/system/controlDict and sets the start time (from startFrom).
+    explicit Time(const std::filesystem::path& caseDir);
+
+    // ---- state ----
+    double value() const { return value_; }
+    double deltaT() const { return deltaT_; }
+    double deltaT0() const { return deltaT0_; }
+    long timeIndex() const { return timeIndex_; }
+    double startTime() const { return startTime_; }
+    double endTime() const { return endTime_; }
+    std::string timeName() const { return timeName(value_); }
+    std::string timeName(double t) const;
+    std::filesystem::path caseDir() const { return caseDir_; }
+    std::filesystem::path timePath() const { return caseDir_ / timeName(); }
+    const Dictionary& controlDict() const { return controlDict_; }
+
+    // ---- settings ----
+    bool adjustTimeStep() const { return adjustTimeStep_; }
+    double maxCo() const { return maxCo_; }
+    double maxDeltaT() const { return maxDeltaT_; }
+    WriteFormat writeFormat() const { return writeFormat_; }
+    int writePrecision() const { return writePrecision_; }
+    WriteControl writeControl() const { return writeControl_; }
+    double writeInterval() const { return writeInterval_; }
+
+    // ---- stepping (OpenFOAM style: while (time.loop()) { ... if (time.writeTime()) write; }) ----
+    // Re-reads a modified controlDict, advances one step and returns false once the run is over.
+    bool loop();
+    // Is there a step left to take?
+    bool running() const;
+    // Advances by deltaT and decides whether this step writes.
+    void advance();
+    bool writeTime() const { return writeTime_; }
+    // Asks for a write at the end of this step (e.g. on SIGTERM), then stop.
+    void writeAndStop();
+
+    // Proposes the stable step; with adjustTimeStep it is limited by maxDeltaT and a growth of
+    // 1.2 per step, and trimmed to land on write times (adjustableRunTime) and on endTime.
+    void setDeltaT(double stableDeltaT);
+
+    // Records a completed write; applies purgeWrite (removes the oldest time directories).
+    void recordWrite(const std::string& timeName);
+
+    // ---- log ----
+    double elapsedClockTime() const;
+    double elapsedCpuTime() const;
+    // "ExecutionTime = 1.23 s  ClockTime = 2 s"
+    void printExecutionTime(std::ostream& os) const;
+
+    // Numeric time directories of the case, sorted.
+    static std::vector<std::pair<double, std::string>> timeDirectories(const std::filesystem::path& caseDir);
+
+    // Re-reads the controlDict if it changed on disk (runTimeModifiable); returns whether it did.
+    bool readIfModified();
+
+private:
+    void readSettings(const Dictionary& dict);
+    void adjustToWriteTimes();
+
+    std::filesystem::path caseDir_;
+    std::filesystem::path controlDictPath_;
+    Dictionary controlDict_;
+    std::filesystem::file_time_type controlDictTime_;
+
+    StartFrom startFrom_ = StartFrom::latestTime;
+    StopAt stopAt_ = StopAt::endTime;
+    WriteControl writeControl_ = WriteControl::timeStep;
+    WriteFormat writeFormat_ = WriteFormat::ascii;
+    double startTime_ = 0, endTime_ = 0, deltaT_ = 0, deltaT0_ = 0, maxCo_ = 0.2, maxDeltaT_ = 0;
+    double writeInterval_ = 1;
+    bool adjustTimeStep_ = false, runTimeModifiable_ = true;
+    int writePrecision_ = 6, timePrecision_ = 6, purgeWrite_ = 0;
+
+    double value_ = 0;
+    long timeIndex_ = 0, startTimeIndex_ = 0;
+    long writeTimeIndex_ = 0;
+    bool writeTime_ = false, stopRequested_ = false;
+    std::deque<std::string> writtenTimes_;
+
+    std::chrono::steady_clock::time_point clockStart_;
+    std::clock_t cpuStart_;
+};
+
+}  // namespace sphdem

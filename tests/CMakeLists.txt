@@ -1,0 +1,2 @@
+# Unit and verification tests (GoogleTest through ctest); see README "Testing".
+add_subdirectory(core)

@@ -1,0 +1,1 @@
+sphdem_application(sphdemDictionary SOURCES sphdemDictionary.C DEPENDS core)
