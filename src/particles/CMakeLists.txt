@@ -1,1 +1,12 @@
-
+sphdem_library(particles
+    SOURCES
+        particleSet/ParticleSet.C
+        neighbours/CellList.C
+        neighbours/PairList.C
+        kernels/Kernels.C
+        io/VTKWriter.C
+        io/NativeFieldIO.C
+    DEPENDS
+        core
+        ${VTK_LIBRARIES}
+)

@@ -1,2 +1,198 @@
+// Time: OpenFOAM's meaning of startFrom, stopAt, writeControl, adjustable time steps, purgeWrite
+// and run-time modification of controlDict.
+
+#include "error/FatalError.H"
+#include "time/Time.H"
+
 #include <gtest/gtest.h>
-TEST(X,y){}
+
+#include <fstream>
+#include <thread>
+#include <unistd.h>
+
+using namespace sphdem;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+fs::path makeCase(const std::string& name, const std::string& controlDict)
+{
+    const fs::path dir = fs::temp_directory_path() / ("sphdemTime_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "system");
+    std::ofstream(dir / "system" / "controlDict") << controlDict;
+    return dir;
+}
+
+// Runs the loop with a fixed proposed step and returns the write times.
+std::vector<double> writeTimes(Time& time, double proposed = 0)
+{
+    std::vector<double> writes;
+    while (time.loop())
+    {
+        if (proposed > 0) time.setDeltaT(proposed);
+        if (time.writeTime())
+        {
+            writes.push_back(time.value());
+            fs::create_directories(time.timePath());
+            time.recordWrite(time.timeName());
+        }
+    }
+    return writes;
+}
+
+std::string errorOf(const std::function<void()>& f)
+{
+    try
+    {
+        f();
+    }
+    catch (const FatalError& e)
+    {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(Time, startFrom)
+{
+    const fs::path dir = makeCase("start", "startFrom latestTime; startTime 0; endTime 1; deltaT 0.1; writeInterval 1;");
+    for (const char* t : {"0", "0.5", "0.25", "notATime"}) fs::create_directories(dir / t);
+    EXPECT_DOUBLE_EQ(Time(dir).value(), 0.5);
+    std::ofstream(dir / "system" / "controlDict") << "startFrom firstTime; endTime 1; deltaT 0.1; writeInterval 1;";
+    EXPECT_DOUBLE_EQ(Time(dir).value(), 0.0);
+    std::ofstream(dir / "system" / "controlDict") << "startFrom startTime; startTime 0.25; endTime 1; deltaT 0.1; writeInterval 1;";
+    EXPECT_DOUBLE_EQ(Time(dir).value(), 0.25);
+    fs::remove_all(dir);
+}
+
+TEST(Time, writeControlTimeStep)
+{
+    const fs::path dir = makeCase("timeStep", "startFrom startTime; startTime 0; endTime 1; deltaT 0.01; writeControl timeStep; writeInterval 25;");
+    Time time(dir);
+    const auto writes = writeTimes(time);
+    ASSERT_EQ(writes.size(), 4u);
+    // 1e-12: accumulated round-off of 100 additions of 0.01.
+    EXPECT_NEAR(writes[0], 0.25, 1e-12);
+    EXPECT_NEAR(writes.back(), 1.0, 1e-12);
+    EXPECT_EQ(time.timeIndex(), 100);
+    fs::remove_all(dir);
+}
+
+TEST(Time, writeControlRunTimeWritesOnCrossingAndAtTheEnd)
+{
+    const fs::path dir = makeCase("runTime", "startFrom startTime; startTime 0; endTime 0.5; deltaT 0.03; writeControl runTime; writeInterval 0.1;");
+    Time time(dir);
+    const auto writes = writeTimes(time);
+    // Steps of 0.03 pass 0.1 at 0.09 (within half a step) or 0.12 ... OpenFOAM's rule: round to the nearest step.
+    ASSERT_GE(writes.size(), 5u);
+    for (std::size_t i = 0; i + 1 < writes.size(); ++i)
+        EXPECT_NEAR(writes[i], 0.1 * double(i + 1), 0.5 * 0.03 + 1e-12) << i;
+    // The run ends exactly at endTime and writes there.
+    EXPECT_NEAR(writes.back(), 0.5, 1e-12);
+    fs::remove_all(dir);
+}
+
+TEST(Time, adjustableRunTimeLandsOnWriteTimes)
+{
+    const fs::path dir = makeCase("adjustable", "startFrom startTime; startTime 0; endTime 0.3; deltaT 1e-3; adjustTimeStep yes; maxDeltaT 0.007;"
+                                                " writeControl adjustableRunTime; writeInterval 0.05;");
+    Time time(dir);
+    const auto writes = writeTimes(time, 0.013);  // a step that does not divide the interval
+    ASSERT_EQ(writes.size(), 6u);
+    for (std::size_t i = 0; i < writes.size(); ++i)
+        EXPECT_NEAR(writes[i], 0.05 * double(i + 1), 1e-12) << "write " << i;  // hit exactly, up to round-off
+    // maxDeltaT caps the proposed 0.013; steps never exceed it.
+    EXPECT_LE(time.deltaT(), 0.007 + 1e-15);
+    fs::remove_all(dir);
+}
+
+TEST(Time, deltaTGrowsAtMostTwentyPercentPerStep)
+{
+    const fs::path dir = makeCase("growth", "startFrom startTime; startTime 0; endTime 1; deltaT 1e-4; adjustTimeStep yes; writeControl runTime; writeInterval 1;");
+    Time time(dir);
+    ASSERT_TRUE(time.loop());
+    time.setDeltaT(1.0);
+    EXPECT_NEAR(time.deltaT(), 1.2e-4, 1e-18);
+    fs::remove_all(dir);
+}
+
+TEST(Time, purgeWriteKeepsTheLatest)
+{
+    const fs::path dir = makeCase("purge", "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeControl timeStep; writeInterval 1; purgeWrite 3;");
+    Time time(dir);
+    writeTimes(time);
+    const auto times = Time::timeDirectories(dir);
+    ASSERT_EQ(times.size(), 3u);
+    EXPECT_EQ(times.back().second, "1");
+    EXPECT_EQ(times.front().second, "0.8");
+    fs::remove_all(dir);
+}
+
+TEST(Time, stopAtWriteNowThroughRunTimeModification)
+{
+    const fs::path dir = makeCase("modify", "startFrom startTime; startTime 0; endTime 100; deltaT 1; writeControl timeStep; writeInterval 1000;");
+    Time time(dir);
+    std::vector<double> writes;
+    while (time.loop())
+    {
+        if (time.timeIndex() == 3)
+        {
+            // A user edits controlDict while the run goes on; the file time must change.
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            std::ofstream(dir / "system" / "controlDict")
+                << "startFrom startTime; startTime 0; endTime 100; deltaT 1; writeControl timeStep; writeInterval 1000; stopAt writeNow;";
+        }
+        if (time.writeTime()) writes.push_back(time.value());
+    }
+    // Re-read before step 4, which then writes and stops.
+    EXPECT_EQ(time.timeIndex(), 4);
+    ASSERT_EQ(writes.size(), 1u);
+    EXPECT_DOUBLE_EQ(writes[0], 4);
+    fs::remove_all(dir);
+}
+
+TEST(Time, aBrokenEditDuringARunKeepsTheOldSettings)
+{
+    const fs::path dir = makeCase("brokenEdit", "startFrom startTime; startTime 0; endTime 5; deltaT 1; writeInterval 1;");
+    Time time(dir);
+    ASSERT_TRUE(time.loop());
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::ofstream(dir / "system" / "controlDict") << "endTime oops; deltaT 1; writeInterval 1;";
+    int steps = 1;
+    while (time.loop()) ++steps;
+    EXPECT_EQ(steps, 5);
+    fs::remove_all(dir);
+}
+
+TEST(Time, timeNames)
+{
+    const fs::path dir = makeCase("names", "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeInterval 1;");
+    const Time time(dir);
+    EXPECT_EQ(time.timeName(0.0), "0");
+    EXPECT_EQ(time.timeName(0.1), "0.1");
+    EXPECT_EQ(time.timeName(1e-5), "1e-05");
+    EXPECT_EQ(time.timeName(0.30000000000000004), "0.3");
+    fs::remove_all(dir);
+}
+
+TEST(Time, badSettingsAreClearErrors)
+{
+    const fs::path dir = makeCase("bad", "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeControl runtime; writeInterval 1;");
+    std::string e = errorOf([&] { Time t(dir); });
+    EXPECT_NE(e.find("controlDict:1: entry 'writeControl': Unknown writeControl type 'runtime' (did you mean 'runTime'?)"), std::string::npos) << e;
+    EXPECT_NE(e.find("(timeStep runTime adjustableRunTime adjustable clockTime cpuTime)"), std::string::npos) << e;
+    std::ofstream(dir / "system" / "controlDict") << "startFrom startTime; startTime 0; endTime 1;\ndeltaT -0.1; writeInterval 1;";
+    e = errorOf([&] { Time t(dir); });
+    EXPECT_NE(e.find("controlDict:2: entry 'deltaT': expected a time step > 0, found -0.1"), std::string::npos) << e;
+    std::ofstream(dir / "system" / "controlDict") << "startFrom startTime; startTime 2; endTime 1; deltaT 0.1; writeInterval 1;";
+    e = errorOf([&] { Time t(dir); });
+    EXPECT_NE(e.find("expected endTime >= start time 2"), std::string::npos) << e;
+    fs::remove(dir / "system" / "controlDict");
+    e = errorOf([&] { Time t(dir); });
+    EXPECT_NE(e.find("controlDict: file not found"), std::string::npos) << e;
+    fs::remove_all(dir);
+}

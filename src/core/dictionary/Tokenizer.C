@@ -130,7 +130,7 @@ Token Tokenizer::lex()
             t.text = text_.substr(pos_ + 1, close - pos_ - 1);
             pos_ = close + 1;
         }
-        else readWordInto(t);
+        else readWordInto(t, true);
         if (t.text.empty()) fail("'$' must be followed by a variable name");
         t.type = Token::Type::Variable;
     }
@@ -159,11 +159,12 @@ Token Tokenizer::lex()
     return t;
 }
 
-void Tokenizer::readWordInto(Token& t)
+void Tokenizer::readWordInto(Token& t, bool allowSlash)
 {
     // Parentheses inside a word must balance (div(phi,U)); an unmatched ')' ends the word.
+    // Variable names may hold '/' as scope separator ($../a, $a/b).
     int depth = 0;
-    while (pos_ < text_.size() && isWordChar(text_[pos_]))
+    while (pos_ < text_.size() && (isWordChar(text_[pos_]) || (allowSlash && text_[pos_] == '/')))
     {
         const char c = text_[pos_];
         if (c == '(') ++depth;

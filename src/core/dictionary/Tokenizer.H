@@ -26,7 +26,7 @@ public:
 private:
     Token lex();
     bool skipSpaceAndComments();  // returns whether anything was skipped
-    void readWordInto(Token& t);
+    void readWordInto(Token& t, bool allowSlash = false);
     void readString(Token& t);
     void readVerbatim(Token& t);
     void readNumberOrWord(Token& t);

@@ -133,8 +133,8 @@ bool Time::readIfModified()
 
 bool Time::running() const
 {
-    if (stopRequested_) return false;
-    return value_ < endTime_ - 0.5 * deltaT_ * 1e-6 - 1e-12 * std::abs(endTime_);
+    // A millionth of a step absorbs the round-off of summing steps.
+    return !stopRequested_ && value_ + 1e-6 * deltaT_ < endTime_;
 }
 
 bool Time::loop()
@@ -150,7 +150,13 @@ bool Time::loop()
 void Time::advance()
 {
     deltaT0_ = deltaT_;
-    value_ += deltaT_;
+    // The last step lands exactly on endTime instead of overshooting it.
+    if (value_ + deltaT_ * (1 + 1e-6) >= endTime_)
+    {
+        deltaT_ = endTime_ - value_;
+        value_ = endTime_;
+    }
+    else value_ += deltaT_;
     ++timeIndex_;
     writeTime_ = false;
     switch (writeControl_)
@@ -218,10 +224,10 @@ void Time::adjustToWriteTimes()
             deltaT_ = toNextWrite / stepsToWrite;
         }
     }
-    // Land exactly on endTime instead of overshooting it by a fraction of a step.
+    // Spread the remaining time evenly over the last steps, so the run does not end on a sliver.
     const double toEnd = endTime_ - value_;
-    if (toEnd > 0 && deltaT_ > toEnd) deltaT_ = toEnd;
-    else if (toEnd > 0 && deltaT_ > 0.5 * toEnd && deltaT_ < toEnd) deltaT_ = 0.5 * toEnd;
+    if (adjustTimeStep_ && toEnd > 0 && toEnd < 3 * deltaT_)
+        deltaT_ = toEnd / std::ceil(toEnd / deltaT_ - 1e-10);
 }
 
 void Time::recordWrite(const std::string& name)

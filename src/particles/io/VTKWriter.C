@@ -1,0 +1,142 @@
+#include "VTKWriter.H"
+#include "fileOps/fileOps.H"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkZLibDataCompressor.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <regex>
+#include <sstream>
+
+namespace sphdem
+{
+
+namespace fs = std::filesystem;
+
+template<int Dim>
+void writeVTP(const ParticleSet<Dim>& set, const fs::path& file, const std::vector<std::string>& fields)
+{
+    const std::size_t n = set.size();
+    vtkNew<vtkPolyData> poly;
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(vtkIdType(n));
+    const auto& x = set.position();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        double p[3] = {0, 0, 0};
+        for (int k = 0; k < Dim; ++k) p[k] = x[i][k];
+        points->SetPoint(vtkIdType(i), p);
+    }
+    poly->SetPoints(points);
+    // One vertex cell per particle, so that ParaView renders them (Points, Point Gaussian, Glyphs).
+    vtkNew<vtkCellArray> vertices;
+    vertices->AllocateExact(vtkIdType(n), vtkIdType(n));
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const vtkIdType id = vtkIdType(i);
+        vertices->InsertNextCell(1, &id);
+    }
+    poly->SetVerts(vertices);
+
+    for (const std::string& name : set.fieldNames())
+    {
+        if (name == "position") continue;
+        if (!fields.empty() && std::find(fields.begin(), fields.end(), name) == fields.end()) continue;
+        const ParticleFieldBase& f = set.fieldBase(name);
+        if (f.type() == FieldType::label)
+        {
+            vtkNew<vtkTypeInt64Array> a;
+            a->SetName(name.c_str());
+            a->SetNumberOfValues(vtkIdType(n));
+            const auto& d = set.template field<label>(name);
+            for (std::size_t i = 0; i < n; ++i) a->SetValue(vtkIdType(i), d[i]);
+            poly->GetPointData()->AddArray(a);
+        }
+        else if (f.type() == FieldType::scalar)
+        {
+            vtkNew<vtkDoubleArray> a;
+            a->SetName(name.c_str());
+            a->SetNumberOfValues(vtkIdType(n));
+            const auto& d = set.template field<scalar>(name);
+            for (std::size_t i = 0; i < n; ++i) a->SetValue(vtkIdType(i), d[i]);
+            poly->GetPointData()->AddArray(a);
+        }
+        else
+        {
+            vtkNew<vtkDoubleArray> a;
+            a->SetName(name.c_str());
+            a->SetNumberOfComponents(3);
+            a->SetNumberOfTuples(vtkIdType(n));
+            const auto& d = set.template field<Vector<Dim>>(name);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                double v[3] = {0, 0, 0};
+                for (int k = 0; k < Dim; ++k) v[k] = d[i][k];
+                a->SetTuple(vtkIdType(i), v);
+            }
+            poly->GetPointData()->AddArray(a);
+        }
+    }
+
+    fs::create_directories(file.parent_path());
+    const fs::path temporary = file.string() + ".tmp";
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    vtkNew<vtkZLibDataCompressor> compressor;
+    writer->SetCompressor(compressor);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();  // raw binary: smaller and faster than base64
+    writer->SetFileName(temporary.c_str());
+    writer->SetInputData(poly);
+    if (writer->Write() != 1) throw FatalError(temporary.string(), 0, "VTK could not write this file (disk full?)");
+    fs::rename(temporary, file);
+}
+
+PVDSeries::PVDSeries(fs::path pvdFile, double restartTime) : file_(std::move(pvdFile))
+{
+    if (!fs::exists(file_)) return;
+    // Keep the datasets written before the restart time.
+    std::ifstream in(file_);
+    const std::regex dataset(R"re(<DataSet\s+timestep="([^"]+)"[^>]*file="([^"]+)")re");
+    std::string line;
+    while (std::getline(in, line))
+    {
+        std::smatch m;
+        if (std::regex_search(line, m, dataset))
+        {
+            const double t = std::stod(m[1]);
+            if (t < restartTime - 1e-12 * std::max(1.0, std::abs(restartTime))) entries_.emplace_back(t, m[2]);
+        }
+    }
+}
+
+void PVDSeries::add(double time, const std::string& relativeFile)
+{
+    entries_.emplace_back(time, relativeFile);
+    write();
+}
+
+void PVDSeries::write() const
+{
+    writeFileAtomically(file_, [&](std::ostream& os) {
+        os << "<?xml version=\"1.0\"?>\n"
+           << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+        for (const auto& [t, f] : entries_)
+            os << "    <DataSet timestep=\"" << std::setprecision(17) << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
+        os << "  </Collection>\n</VTKFile>\n";
+    });
+}
+
+template void writeVTP<2>(const ParticleSet<2>&, const fs::path&, const std::vector<std::string>&);
+template void writeVTP<3>(const ParticleSet<3>&, const fs::path&, const std::vector<std::string>&);
+
+}  // namespace sphdem

@@ -1,0 +1,157 @@
+#pragma once
+// SPH smoothing kernels W(r, h) and their radial derivatives in 2D and 3D. Each kernel is a small
+// value type with inline functions; a run-time name selects the type once and a template
+// dispatch (withKernel) runs the particle loops on the concrete type: no virtual call per pair.
+
+#include "primitives/Vector.H"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace sphdem
+{
+
+class Dictionary;
+
+namespace kernelDetail
+{
+constexpr double pi = 3.14159265358979323846;
+}
+
+// Monaghan's cubic B-spline, support 2h.
+template<int Dim>
+struct CubicSpline
+{
+    static constexpr const char* typeName = "cubicSpline";
+    static constexpr double supportRatio = 2;
+    explicit CubicSpline(double h) : h(h), invH(1 / h), sigma((Dim == 2 ? 10.0 / (7 * kernelDetail::pi) : 1.0 / kernelDetail::pi) / std::pow(h, Dim)) {}
+    double W(double r) const
+    {
+        const double q = r * invH;
+        if (q < 1) return sigma * (1 - 1.5 * q * q + 0.75 * q * q * q);
+        if (q < 2) return sigma * 0.25 * (2 - q) * (2 - q) * (2 - q);
+        return 0;
+    }
+    double dWdr(double r) const
+    {
+        const double q = r * invH;
+        if (q < 1) return sigma * invH * (-3 * q + 2.25 * q * q);
+        if (q < 2) return -sigma * invH * 0.75 * (2 - q) * (2 - q);
+        return 0;
+    }
+    double h, invH, sigma;
+};
+
+// Morris' quintic spline, support 3h.
+template<int Dim>
+struct QuinticSpline
+{
+    static constexpr const char* typeName = "quinticSpline";
+    static constexpr double supportRatio = 3;
+    explicit QuinticSpline(double h) : h(h), invH(1 / h), sigma((Dim == 2 ? 7.0 / (478 * kernelDetail::pi) : 3.0 / (359 * kernelDetail::pi)) / std::pow(h, Dim)) {}
+    double W(double r) const
+    {
+        const double q = r * invH;
+        if (q >= 3) return 0;
+        const double a = 3 - q, b = 2 - q, c = 1 - q;
+        double w = a * a * a * a * a;
+        if (q < 2) w -= 6 * b * b * b * b * b;
+        if (q < 1) w += 15 * c * c * c * c * c;
+        return sigma * w;
+    }
+    double dWdr(double r) const
+    {
+        const double q = r * invH;
+        if (q >= 3) return 0;
+        const double a = 3 - q, b = 2 - q, c = 1 - q;
+        double d = -5 * a * a * a * a;
+        if (q < 2) d += 30 * b * b * b * b;
+        if (q < 1) d -= 75 * c * c * c * c;
+        return sigma * invH * d;
+    }
+    double h, invH, sigma;
+};
+
+// Wendland C2, support 2h: W = sigma (1 - q/2)^4 (2q + 1).
+template<int Dim>
+struct WendlandC2
+{
+    static constexpr const char* typeName = "WendlandC2";
+    static constexpr double supportRatio = 2;
+    explicit WendlandC2(double h) : h(h), invH(1 / h), sigma((Dim == 2 ? 7.0 / (4 * kernelDetail::pi) : 21.0 / (16 * kernelDetail::pi)) / std::pow(h, Dim)) {}
+    double W(double r) const
+    {
+        const double q = r * invH;
+        if (q >= 2) return 0;
+        const double a = 1 - 0.5 * q;
+        return sigma * a * a * a * a * (2 * q + 1);
+    }
+    double dWdr(double r) const
+    {
+        const double q = r * invH;
+        if (q >= 2) return 0;
+        const double a = 1 - 0.5 * q;
+        return -sigma * invH * 5 * q * a * a * a;
+    }
+    double h, invH, sigma;
+};
+
+// Wendland C4, support 2h: W = sigma (1 - q/2)^6 (35q^2/12 + 3q + 1).
+template<int Dim>
+struct WendlandC4
+{
+    static constexpr const char* typeName = "WendlandC4";
+    static constexpr double supportRatio = 2;
+    explicit WendlandC4(double h) : h(h), invH(1 / h), sigma((Dim == 2 ? 9.0 / (4 * kernelDetail::pi) : 495.0 / (256 * kernelDetail::pi)) / std::pow(h, Dim)) {}
+    double W(double r) const
+    {
+        const double q = r * invH;
+        if (q >= 2) return 0;
+        const double a = 1 - 0.5 * q;
+        const double a2 = a * a;
+        return sigma * a2 * a2 * a2 * (35.0 / 12 * q * q + 3 * q + 1);
+    }
+    double dWdr(double r) const
+    {
+        const double q = r * invH;
+        if (q >= 2) return 0;
+        const double a = 1 - 0.5 * q;
+        const double a5 = a * a * a * a * a;
+        const double p = 35.0 / 12 * q * q + 3 * q + 1;
+        const double dp = 35.0 / 6 * q + 3;
+        return sigma * invH * a5 * (-3 * p + a * dp);
+    }
+    double h, invH, sigma;
+};
+
+// grad_i W(|r_ij|) for r_ij = x_i - x_j.
+template<class Kernel, int Dim>
+inline Vector<Dim> gradW(const Kernel& kernel, const Vector<Dim>& rij, double r)
+{
+    return r > 0 ? Vector<Dim>(kernel.dWdr(r) / r * rij) : Vector<Dim>::Zero();
+}
+
+enum class KernelType { cubicSpline, quinticSpline, WendlandC2, WendlandC4 };
+
+// Valid names, for messages and -help.
+const std::vector<std::string>& kernelNames();
+// Reads a kernel name from `dict.key`; an unknown name lists the valid ones.
+KernelType readKernelType(const Dictionary& dict, const std::string& key);
+double supportRatio(KernelType type);
+
+// Calls f(kernel) with the concrete kernel type selected at run time.
+template<int Dim, class F>
+decltype(auto) withKernel(KernelType type, double h, F&& f)
+{
+    switch (type)
+    {
+        case KernelType::quinticSpline: return f(QuinticSpline<Dim>(h));
+        case KernelType::WendlandC2: return f(WendlandC2<Dim>(h));
+        case KernelType::WendlandC4: return f(WendlandC4<Dim>(h));
+        case KernelType::cubicSpline: break;
+    }
+    return f(CubicSpline<Dim>(h));
+}
+
+}  // namespace sphdem

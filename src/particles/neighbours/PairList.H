@@ -1,0 +1,37 @@
+#pragma once
+// Neighbour pairs in compressed-row form: the neighbours j of particle i are
+// neighbours[offsets[i] .. offsets[i+1]). Built once per step and shared by every sweep of that
+// step (density, pressure matrix pattern, forces), so the distance tests are paid once.
+// The list is "full" (j is listed under i and i under j): sweeps over i need no atomics.
+
+#include "CellList.H"
+
+#include <vector>
+
+namespace sphdem
+{
+
+struct PairList
+{
+    std::vector<std::size_t> offsets{0};
+    std::vector<unsigned> neighbours;
+    std::vector<unsigned> counts;  // scratch of the builder, kept to avoid allocation per step
+
+    std::size_t nParticles() const { return offsets.size() - 1; }
+    std::size_t nPairs() const { return neighbours.size(); }
+    std::size_t begin(std::size_t i) const { return offsets[i]; }
+    std::size_t end(std::size_t i) const { return offsets[i + 1]; }
+};
+
+// Pairs (i, j) with |x_i - x_j| < radius between the query positions and the particles in
+// `cells` (built from `target`). With `sameSet` the pair (i, i) is left out.
+template<int Dim>
+void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vector<Dim>>& target,
+                   const CellList<Dim>& cells, double radius, bool sameSet, PairList& pairs);
+
+extern template void buildPairList<2>(const std::vector<Vector<2>>&, const std::vector<Vector<2>>&,
+                                      const CellList<2>&, double, bool, PairList&);
+extern template void buildPairList<3>(const std::vector<Vector<3>>&, const std::vector<Vector<3>>&,
+                                      const CellList<3>&, double, bool, PairList&);
+
+}  // namespace sphdem

@@ -1,0 +1,76 @@
+#pragma once
+// A named per-particle field: one contiguous array per field (structure of arrays), so every sweep
+// streams only the fields it uses.
+
+#include "primitives/Vector.H"
+
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace sphdem
+{
+
+// The value types a particle field may hold (what the writers and readers know).
+enum class FieldType { scalar, label, vector };
+
+class ParticleFieldBase
+{
+public:
+    explicit ParticleFieldBase(std::string name) : name_(std::move(name)) {}
+    virtual ~ParticleFieldBase() = default;
+
+    const std::string& name() const { return name_; }
+    virtual FieldType type() const = 0;
+    virtual std::size_t size() const = 0;
+    virtual void resize(std::size_t n) = 0;
+    // new[i] = old[order[i]]
+    virtual void permute(const std::vector<std::size_t>& order) = 0;
+    virtual std::unique_ptr<ParticleFieldBase> clone() const = 0;
+
+private:
+    std::string name_;
+};
+
+// The zero of a field type (Eigen's default constructor leaves vectors uninitialised).
+template<class T> T zeroValue()
+{
+    if constexpr (std::is_arithmetic_v<T>) return T(0);
+    else return T::Zero();
+}
+
+template<class T> struct FieldTypeOf;
+template<> struct FieldTypeOf<scalar> { static constexpr FieldType value = FieldType::scalar; };
+template<> struct FieldTypeOf<label> { static constexpr FieldType value = FieldType::label; };
+template<int Dim> struct FieldTypeOf<Vector<Dim>> { static constexpr FieldType value = FieldType::vector; };
+
+template<class T>
+class ParticleField : public ParticleFieldBase
+{
+public:
+    ParticleField(std::string name, std::size_t n, const T& initial)
+        : ParticleFieldBase(std::move(name)), initial_(initial), data_(n, initial)
+    {}
+
+    FieldType type() const override { return FieldTypeOf<T>::value; }
+    std::size_t size() const override { return data_.size(); }
+    void resize(std::size_t n) override { data_.resize(n, initial_); }
+    void permute(const std::vector<std::size_t>& order) override
+    {
+        scratch_.resize(order.size());
+        for (std::size_t i = 0; i < order.size(); ++i) scratch_[i] = data_[order[i]];
+        data_.swap(scratch_);
+    }
+    std::unique_ptr<ParticleFieldBase> clone() const override { return std::make_unique<ParticleField<T>>(*this); }
+
+    std::vector<T>& data() { return data_; }
+    const std::vector<T>& data() const { return data_; }
+
+private:
+    T initial_;
+    std::vector<T> data_;
+    std::vector<T> scratch_;  // kept, so that reordering every few steps allocates nothing
+};
+
+}  // namespace sphdem
