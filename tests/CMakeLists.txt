@@ -1,2 +1,5 @@
 # Unit and verification tests (GoogleTest through ctest); see README "Testing".
 add_subdirectory(core)
+add_subdirectory(particles)
+add_subdirectory(benchmarks)
+add_subdirectory(utilities)

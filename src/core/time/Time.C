@@ -49,6 +49,34 @@ Time::Time(const fs::path& caseDir)
                              + timeName(endTime_));
     value_ = startTime_;
     deltaT0_ = deltaT_;
+    const fs::path state = caseDir_ / timeName(startTime_) / "uniform" / "time";
+    if (fs::exists(state))
+    {
+        const Dictionary d = Dictionary::read(state);
+        timeIndex_ = startTimeIndex_ = long(d.get<label>("index"));
+        value_ = d.get<double>("value");
+        if (adjustTimeStep_)
+        {
+            deltaT_ = d.getChecked<double>("deltaT", positive, "a time step > 0");
+            deltaT0_ = d.getChecked<double>("deltaT0", positive, "a time step > 0");
+        }
+    }
+}
+
+void Time::writeState(const fs::path& timeDir) const
+{
+    Dictionary d;
+    Dictionary& header = d.addDict("FoamFile");
+    header.set("version", 2.0);
+    header.set("format", std::string("ascii"));
+    header.set("class", std::string("dictionary"));
+    header.set("object", std::string("time"));
+    d.set("value", value_);
+    d.set("name", timeName());
+    d.set("index", label(timeIndex_));
+    d.set("deltaT", deltaT_);
+    d.set("deltaT0", deltaT0_);
+    d.writeFile(timeDir / "uniform" / "time");
 }
 
 void Time::readSettings(const Dictionary& d)

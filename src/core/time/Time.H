@@ -64,6 +64,10 @@ public:
     // 1.2 per step, and trimmed to land on write times (adjustableRunTime) and on endTime.
     void setDeltaT(double stableDeltaT);
 
+    // <timeDir>/uniform/time: value, index and the current and previous steps, read back on
+    // restart so that a continued run takes exactly the steps an uninterrupted one would.
+    void writeState(const std::filesystem::path& timeDir) const;
+
     // Records a completed write; applies purgeWrite (removes the oldest time directories).
     void recordWrite(const std::string& timeName);
 

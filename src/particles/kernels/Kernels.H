@@ -49,7 +49,7 @@ struct QuinticSpline
 {
     static constexpr const char* typeName = "quinticSpline";
     static constexpr double supportRatio = 3;
-    explicit QuinticSpline(double h) : h(h), invH(1 / h), sigma((Dim == 2 ? 7.0 / (478 * kernelDetail::pi) : 3.0 / (359 * kernelDetail::pi)) / std::pow(h, Dim)) {}
+    explicit QuinticSpline(double h) : h(h), invH(1 / h), sigma((Dim == 2 ? 7.0 / (478 * kernelDetail::pi) : 1.0 / (120 * kernelDetail::pi)) / std::pow(h, Dim)) {}
     double W(double r) const
     {
         const double q = r * invH;

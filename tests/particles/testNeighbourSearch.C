@@ -1,0 +1,117 @@
+// Cell-list pair search against brute force: random 2D and 3D sets, with and without periodic
+// directions, within one set and between two sets. Pair sets must be identical (no tolerance:
+// a missed or extra pair is a bug).
+
+#include "neighbours/PairList.H"
+#include "particleSet/ParticleSet.H"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace sphdem;
+
+namespace
+{
+
+template<int Dim>
+std::vector<Vector<Dim>> randomPoints(std::size_t n, const Domain<Dim>& domain, unsigned seed, double margin = 0)
+{
+    std::mt19937 rng(seed);
+    std::vector<Vector<Dim>> x(n);
+    for (auto& p : x)
+        for (int k = 0; k < Dim; ++k)
+        {
+            // Non-periodic sets may stick out of the box: the search must clamp, not miss.
+            const double lo = domain.lower[k] - (domain.periodic[k] ? 0 : margin);
+            const double hi = domain.upper[k] + (domain.periodic[k] ? 0 : margin);
+            p[k] = std::uniform_real_distribution<double>(lo, hi)(rng);
+        }
+    return x;
+}
+
+template<int Dim>
+void checkAgainstBruteForce(const std::array<bool, Dim>& periodic, double radius, bool twoSets)
+{
+    Domain<Dim> domain;
+    domain.lower.setConstant(-0.5);
+    domain.upper.setConstant(1.0);
+    domain.periodic = periodic;
+    const std::size_t n = Dim == 2 ? 3000 : 4000;
+    const auto query = randomPoints<Dim>(n, domain, 1, 0.2);
+    const auto target = twoSets ? randomPoints<Dim>(n / 2, domain, 2, 0.2) : query;
+
+    CellList<Dim> cells;
+    cells.build(target, radius, domain);
+    PairList pairs;
+    buildPairList(query, target, cells, radius, !twoSets, pairs);
+
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < query.size(); ++i)
+    {
+        std::set<unsigned> expected;
+        for (std::size_t j = 0; j < target.size(); ++j)
+        {
+            if (!twoSets && i == j) continue;
+            if (domain.displacement(query[i], target[j]).norm() < radius) expected.insert(unsigned(j));
+        }
+        const std::set<unsigned> found(pairs.neighbours.begin() + long(pairs.begin(i)),
+                                       pairs.neighbours.begin() + long(pairs.end(i)));
+        ASSERT_EQ(found.size(), pairs.end(i) - pairs.begin(i)) << "duplicate neighbour of " << i;
+        ASSERT_EQ(found, expected) << "particle " << i;
+        total += expected.size();
+    }
+    EXPECT_EQ(total, pairs.nPairs());
+    EXPECT_GT(total, n) << "the test must exercise real neighbourhoods";
+}
+
+}  // namespace
+
+TEST(NeighbourSearch, open2D) { checkAgainstBruteForce<2>({false, false}, 0.05, false); }
+TEST(NeighbourSearch, open3D) { checkAgainstBruteForce<3>({false, false, false}, 0.12, false); }
+TEST(NeighbourSearch, periodic2D) { checkAgainstBruteForce<2>({true, false}, 0.05, false); }
+TEST(NeighbourSearch, periodic3D) { checkAgainstBruteForce<3>({true, true, false}, 0.12, false); }
+TEST(NeighbourSearch, fullyPeriodic3D) { checkAgainstBruteForce<3>({true, true, true}, 0.12, false); }
+// Periodic lengths of only two or three cells: neighbour cells alias and must be visited once.
+TEST(NeighbourSearch, periodicFewCells2D) { checkAgainstBruteForce<2>({true, true}, 0.7, false); }
+TEST(NeighbourSearch, betweenTwoSets2D) { checkAgainstBruteForce<2>({true, false}, 0.05, true); }
+TEST(NeighbourSearch, betweenTwoSets3D) { checkAgainstBruteForce<3>({false, false, false}, 0.12, true); }
+
+TEST(NeighbourSearch, periodicLengthBelowTwoRadiiIsRefused)
+{
+    Domain<2> domain;
+    domain.periodic = {true, false};
+    CellList<2> cells;
+    EXPECT_THROW(cells.build({Vector2(0.5, 0.5)}, 0.6, domain), FatalError);
+}
+
+TEST(NeighbourSearch, cellOrderSortKeepsIdsWithTheirParticles)
+{
+    ParticleSet<3> set("water", ParticleKind::fluid);
+    Domain<3> domain;
+    set.append(2000);
+    auto& speed = set.addField<scalar>("speed");
+    const auto x = randomPoints<3>(set.size(), domain, 7);
+    for (std::size_t i = 0; i < set.size(); ++i)
+    {
+        set.position()[i] = x[i];
+        speed[i] = double(set.id()[i]) * 0.5;
+    }
+    CellList<3> cells;
+    cells.build(set.position(), 0.1, domain);
+    set.reorder(cells.cellOrder());
+    // After sorting, cell indices are non-decreasing and every field moved with its particle.
+    long previous = -1;
+    std::set<label> ids;
+    for (std::size_t i = 0; i < set.size(); ++i)
+    {
+        const long c = cells.cellOf(set.position()[i]);
+        EXPECT_GE(c, previous);
+        previous = c;
+        EXPECT_EQ(set.field<scalar>("speed")[i], double(set.id()[i]) * 0.5);
+        EXPECT_EQ(set.position()[i], x[std::size_t(set.id()[i])]);
+        ids.insert(set.id()[i]);
+    }
+    EXPECT_EQ(ids.size(), set.size());
+}

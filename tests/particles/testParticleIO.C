@@ -1,0 +1,209 @@
+// Native restart files round-trip bit-exactly (ascii and binary); broken files give clear errors;
+// VTK output reads back with VTK's XML reader through Debian's python3-vtk9; time directories
+// and .pvd series are written atomically and survive restarts.
+
+#include "io/NativeFieldIO.H"
+#include "io/VTKWriter.H"
+#include "dictionary/Dictionary.H"
+#include "fileOps/fileOps.H"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <unistd.h>
+
+using namespace sphdem;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+fs::path scratch(const std::string& name)
+{
+    const fs::path dir = fs::temp_directory_path() / ("sphdemIO_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+template<int Dim>
+ParticleSet<Dim> randomSet(std::size_t n)
+{
+    ParticleSet<Dim> set("water", ParticleKind::fluid);
+    set.append(n);
+    auto& p = set.template addField<scalar>("p");
+    auto& U = set.template addField<Vector<Dim>>("U");
+    auto& flag = set.template addField<label>("flag");
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        for (int k = 0; k < Dim; ++k)
+        {
+            set.position()[i][k] = u(rng);
+            U[i][k] = u(rng) * 1e-7;  // values with long decimal expansions
+        }
+        p[i] = std::exp(30 * u(rng));
+        flag[i] = label(rng() % 1000) - 500;
+    }
+    set.reorder([&] {
+        std::vector<std::size_t> order(n);
+        for (std::size_t i = 0; i < n; ++i) order[i] = n - 1 - i;  // ids no longer equal indices
+        return order;
+    }());
+    return set;
+}
+
+template<class T>
+bool bitwiseEqual(const std::vector<T>& a, const std::vector<T>& b)
+{
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+template<int Dim>
+void roundTrip(StreamFormat format)
+{
+    const fs::path dir = scratch("roundTrip");
+    const ParticleSet<Dim> set = randomSet<Dim>(1000);
+    writeParticleSet(set, dir / "0.5" / "water", "0.5/water", format);
+    const ParticleSet<Dim> back = readParticleSet<Dim>(dir / "0.5" / "water", "water");
+    EXPECT_EQ(back.kind(), ParticleKind::fluid);
+    EXPECT_EQ(back.nextId(), set.nextId());
+    EXPECT_EQ(back.fieldNames(), set.fieldNames());
+    EXPECT_TRUE(bitwiseEqual(back.id(), set.id()));
+    EXPECT_TRUE(bitwiseEqual(back.position(), set.position()));
+    EXPECT_TRUE(bitwiseEqual(back.template field<scalar>("p"), set.template field<scalar>("p")));
+    EXPECT_TRUE(bitwiseEqual(back.template field<Vector<Dim>>("U"), set.template field<Vector<Dim>>("U")));
+    EXPECT_TRUE(bitwiseEqual(back.template field<label>("flag"), set.template field<label>("flag")));
+    fs::remove_all(dir);
+}
+
+std::string errorOf(const std::function<void()>& f)
+{
+    try
+    {
+        f();
+    }
+    catch (const FatalError& e)
+    {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(ParticleIO, asciiRoundTripIsBitExact2D) { roundTrip<2>(StreamFormat::ascii); }
+TEST(ParticleIO, asciiRoundTripIsBitExact3D) { roundTrip<3>(StreamFormat::ascii); }
+TEST(ParticleIO, binaryRoundTripIsBitExact2D) { roundTrip<2>(StreamFormat::binary); }
+TEST(ParticleIO, binaryRoundTripIsBitExact3D) { roundTrip<3>(StreamFormat::binary); }
+
+TEST(ParticleIO, asciiFieldsAreOpenFOAMFieldFiles)
+{
+    const fs::path dir = scratch("format");
+    const ParticleSet<3> set = randomSet<3>(5);
+    writeParticleSet(set, dir / "water", "0/water", StreamFormat::ascii);
+    // Our own dictionary reader sees an OpenFOAM header, the count and a list.
+    const std::string text = readTextFile(dir / "water" / "U");
+    EXPECT_NE(text.find("class       vectorField;"), std::string::npos);
+    EXPECT_NE(text.find("\n5\n(\n("), std::string::npos);
+    const Dictionary props = Dictionary::read(dir / "water" / "setProperties");
+    EXPECT_EQ(props.get<label>("size"), 5);
+    EXPECT_EQ(props.get<std::string>("kind"), "fluid");
+    fs::remove_all(dir);
+}
+
+TEST(ParticleIO, brokenFilesGiveClearErrors)
+{
+    const fs::path dir = scratch("broken");
+    const ParticleSet<2> set = randomSet<2>(10);
+    writeParticleSet(set, dir / "water", "0/water", StreamFormat::binary);
+    // Truncated binary data.
+    std::string text = readTextFile(dir / "water" / "p");
+    std::ofstream(dir / "water" / "p", std::ios::binary) << text.substr(0, text.size() - 20);
+    std::string e = errorOf([&] { readParticleSet<2>(dir / "water", "water"); });
+    EXPECT_NE(e.find("water/p: binary data is truncated: expected 10 values"), std::string::npos) << e;
+    // Wrong number of ascii values.
+    writeParticleSet(set, dir / "water", "0/water", StreamFormat::ascii);
+    text = readTextFile(dir / "water" / "p");
+    std::ofstream(dir / "water" / "p") << text.replace(text.find("\n10\n"), 4, "\n11\n");
+    e = errorOf([&] { readParticleSet<2>(dir / "water", "water"); });
+    EXPECT_NE(e.find("expected 11 values, found 10"), std::string::npos) << e;
+    // A 2D set read by a 3D case.
+    writeParticleSet(set, dir / "water", "0/water", StreamFormat::ascii);
+    e = errorOf([&] { readParticleSet<3>(dir / "water", "water"); });
+    EXPECT_NE(e.find("setProperties:"), std::string::npos) << e;
+    EXPECT_NE(e.find("the case is 3D but this set was written in 2D"), std::string::npos) << e;
+    // A missing field file.
+    fs::remove(dir / "water" / "U");
+    e = errorOf([&] { readParticleSet<2>(dir / "water", "water"); });
+    EXPECT_NE(e.find("water/U: cannot open file"), std::string::npos) << e;
+    fs::remove_all(dir);
+}
+
+TEST(ParticleIO, timeDirectoriesAreWrittenAtomically)
+{
+    const fs::path dir = scratch("atomic");
+    const ParticleSet<2> set = randomSet<2>(100);
+    writeTimeDirectory(dir / "0.1", [&](const fs::path& tmp) { writeParticleSet(set, tmp / "water", "0.1/water", StreamFormat::ascii); });
+    EXPECT_TRUE(fs::exists(dir / "0.1" / "water" / "position"));
+    // A write that fails half-way leaves the previous complete directory in place.
+    EXPECT_THROW(writeTimeDirectory(dir / "0.1", [&](const fs::path& tmp) {
+                     writeParticleSet(set, tmp / "water", "0.1/water", StreamFormat::ascii);
+                     throw FatalError("simulated crash during the write");
+                 }),
+                 FatalError);
+    EXPECT_TRUE(fs::exists(dir / "0.1" / "water" / "setProperties"));
+    EXPECT_EQ(readParticleSet<2>(dir / "0.1" / "water", "water").size(), 100u);
+    for (const auto& item : fs::recursive_directory_iterator(dir / "0.1"))
+        EXPECT_EQ(item.path().extension(), item.path().extension() == ".tmp" ? ".never" : item.path().extension());
+    fs::remove_all(dir);
+}
+
+TEST(ParticleIO, vtpReadsBackWithVTK)
+{
+    if (std::system(SPHDEM_PYTHON " -c 'import vtk' > /dev/null 2>&1") != 0)
+        GTEST_SKIP() << "needs Debian's python3-vtk9";
+    const fs::path dir = scratch("vtp");
+    const ParticleSet<2> set = randomSet<2>(500);
+    writeVTP(set, dir / "water_0.vtp");
+    const fs::path json = dir / "out.json";
+    ASSERT_EQ(std::system((std::string(SPHDEM_PYTHON) + " " + SPHDEM_READ_VTP_SCRIPT + " " + (dir / "water_0.vtp").string()
+                           + " > " + json.string()).c_str()),
+              0);
+    const std::string out = readTextFile(json);
+    EXPECT_NE(out.find("\"points\": 500"), std::string::npos) << out;
+    EXPECT_NE(out.find("\"verts\": 500"), std::string::npos) << out;
+    // Sums computed here and by VTK agree to round-off of 500 additions (1e-12 relative).
+    double pSum = 0, idSum = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) pSum += set.field<scalar>("p")[i], idSum += double(set.id()[i]);
+    const auto number = [&](const std::string& key) {
+        const auto at = out.find("\"" + key + "\"");
+        const auto sum = out.find("\"sum\": ", at) + 7;
+        return std::stod(out.substr(sum + (out[sum] == '[' ? 1 : 0)));
+    };
+    EXPECT_NEAR(number("p"), pSum, 1e-12 * std::abs(pSum));
+    EXPECT_NEAR(number("id"), idSum, 1e-12 * idSum);
+    EXPECT_NE(out.find("\"U\": {\"components\": 3"), std::string::npos) << out;
+    EXPECT_NE(out.find("\"type\": \"long"), std::string::npos) << "ids are 64-bit integers: " << out;
+    fs::remove_all(dir);
+}
+
+TEST(ParticleIO, pvdSeriesContinuesAcrossARestart)
+{
+    const fs::path dir = scratch("pvd");
+    {
+        PVDSeries series(dir / "water.pvd", 0);
+        for (int i = 0; i <= 4; ++i) series.add(0.1 * i, "water_" + std::to_string(i) + ".vtp");
+    }
+    // Restart from t = 0.2: later entries were superseded, earlier ones stay.
+    PVDSeries restarted(dir / "water.pvd", 0.2);
+    ASSERT_EQ(restarted.entries().size(), 2u);
+    restarted.add(0.2, "water_2.vtp");
+    EXPECT_EQ(PVDSeries(dir / "water.pvd", 1e9).entries().size(), 3u);
+    const std::string text = readTextFile(dir / "water.pvd");
+    EXPECT_NE(text.find("timestep=\"0.10000000000000001\""), std::string::npos) << text;
+    fs::remove_all(dir);
+}
