@@ -25,6 +25,7 @@ function(sphdem_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
     target_compile_definitions(${name} PRIVATE
         SPHDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
         SPHDEM_PYTHON="${DEBIAN_PYTHON}")

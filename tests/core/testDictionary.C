@@ -3,41 +3,20 @@
 #include "dictionary/DictionaryParser.H"
 #include "error/FatalError.H"
 #include "fileOps/fileOps.H"
+#include "testHelpers.H"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 using namespace sphdem;
+using sphdem::test::errorOf;
 namespace fs = std::filesystem;
 
 namespace
 {
 
 Dictionary parse(const std::string& text) { return Dictionary::parse(text, "test.dict"); }
-
-// The message of the FatalError that `f` throws ("" if none).
-template<class F>
-std::string errorOf(F&& f)
-{
-    try
-    {
-        f();
-    }
-    catch (const FatalError& e)
-    {
-        return e.what();
-    }
-    return "";
-}
-
-fs::path scratch(const std::string& name)
-{
-    const fs::path dir = fs::temp_directory_path() / ("sphdemTest_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 void writeText(const fs::path& file, const std::string& text)
 {
@@ -179,7 +158,7 @@ TEST(Dictionary, duplicatesMergeAndRemove)
 
 TEST(Dictionary, includes)
 {
-    const fs::path dir = scratch("include");
+    const fs::path dir = sphdem::test::scratchDirectory("include");
     writeText(dir / "system" / "common", "shared 7; nested { deep 8; }\n");
     writeText(dir / "system" / "main", "#include \"common\"\n#includeIfPresent \"absent\"\n"
                                        "#include \"$FOAM_CASE/system/common\"\nvalue $shared;\n");

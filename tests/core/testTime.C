@@ -3,6 +3,7 @@
 
 #include "error/FatalError.H"
 #include "time/Time.H"
+#include "testHelpers.H"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 using namespace sphdem;
+using sphdem::test::errorOf;
 namespace fs = std::filesystem;
 
 namespace
@@ -18,8 +20,7 @@ namespace
 
 fs::path makeCase(const std::string& name, const std::string& controlDict)
 {
-    const fs::path dir = fs::temp_directory_path() / ("sphdemTime_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
+    const fs::path dir = sphdem::test::scratchDirectory("time_" + name);
     fs::create_directories(dir / "system");
     std::ofstream(dir / "system" / "controlDict") << controlDict;
     return dir;
@@ -40,19 +41,6 @@ std::vector<double> writeTimes(Time& time, double proposed = 0)
         }
     }
     return writes;
-}
-
-std::string errorOf(const std::function<void()>& f)
-{
-    try
-    {
-        f();
-    }
-    catch (const FatalError& e)
-    {
-        return e.what();
-    }
-    return "";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "io/VTKWriter.H"
 #include "dictionary/Dictionary.H"
 #include "fileOps/fileOps.H"
+#include "testHelpers.H"
 
 #include <gtest/gtest.h>
 
@@ -15,18 +16,12 @@
 #include <unistd.h>
 
 using namespace sphdem;
+using sphdem::test::errorOf;
+using sphdem::test::scratchDirectory;
 namespace fs = std::filesystem;
 
 namespace
 {
-
-fs::path scratch(const std::string& name)
-{
-    const fs::path dir = fs::temp_directory_path() / ("sphdemIO_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 template<int Dim>
 ParticleSet<Dim> randomSet(std::size_t n)
@@ -65,7 +60,7 @@ bool bitwiseEqual(const std::vector<T>& a, const std::vector<T>& b)
 template<int Dim>
 void roundTrip(StreamFormat format)
 {
-    const fs::path dir = scratch("roundTrip");
+    const fs::path dir = scratchDirectory("roundTrip");
     const ParticleSet<Dim> set = randomSet<Dim>(1000);
     writeParticleSet(set, dir / "0.5" / "water", "0.5/water", format);
     const ParticleSet<Dim> back = readParticleSet<Dim>(dir / "0.5" / "water", "water");
@@ -80,19 +75,6 @@ void roundTrip(StreamFormat format)
     fs::remove_all(dir);
 }
 
-std::string errorOf(const std::function<void()>& f)
-{
-    try
-    {
-        f();
-    }
-    catch (const FatalError& e)
-    {
-        return e.what();
-    }
-    return "";
-}
-
 }  // namespace
 
 TEST(ParticleIO, asciiRoundTripIsBitExact2D) { roundTrip<2>(StreamFormat::ascii); }
@@ -102,7 +84,7 @@ TEST(ParticleIO, binaryRoundTripIsBitExact3D) { roundTrip<3>(StreamFormat::binar
 
 TEST(ParticleIO, asciiFieldsAreOpenFOAMFieldFiles)
 {
-    const fs::path dir = scratch("format");
+    const fs::path dir = scratchDirectory("format");
     const ParticleSet<3> set = randomSet<3>(5);
     writeParticleSet(set, dir / "water", "0/water", StreamFormat::ascii);
     // Our own dictionary reader sees an OpenFOAM header, the count and a list.
@@ -117,7 +99,7 @@ TEST(ParticleIO, asciiFieldsAreOpenFOAMFieldFiles)
 
 TEST(ParticleIO, brokenFilesGiveClearErrors)
 {
-    const fs::path dir = scratch("broken");
+    const fs::path dir = scratchDirectory("broken");
     const ParticleSet<2> set = randomSet<2>(10);
     writeParticleSet(set, dir / "water", "0/water", StreamFormat::binary);
     // Truncated binary data.
@@ -145,7 +127,7 @@ TEST(ParticleIO, brokenFilesGiveClearErrors)
 
 TEST(ParticleIO, timeDirectoriesAreWrittenAtomically)
 {
-    const fs::path dir = scratch("atomic");
+    const fs::path dir = scratchDirectory("atomic");
     const ParticleSet<2> set = randomSet<2>(100);
     writeTimeDirectory(dir / "0.1", [&](const fs::path& tmp) { writeParticleSet(set, tmp / "water", "0.1/water", StreamFormat::ascii); });
     EXPECT_TRUE(fs::exists(dir / "0.1" / "water" / "position"));
@@ -166,7 +148,7 @@ TEST(ParticleIO, vtpReadsBackWithVTK)
 {
     if (std::system(SPHDEM_PYTHON " -c 'import vtk' > /dev/null 2>&1") != 0)
         GTEST_SKIP() << "needs Debian's python3-vtk9";
-    const fs::path dir = scratch("vtp");
+    const fs::path dir = scratchDirectory("vtp");
     const ParticleSet<2> set = randomSet<2>(500);
     writeVTP(set, dir / "water_0.vtp");
     const fs::path json = dir / "out.json";
@@ -193,7 +175,7 @@ TEST(ParticleIO, vtpReadsBackWithVTK)
 
 TEST(ParticleIO, pvdSeriesContinuesAcrossARestart)
 {
-    const fs::path dir = scratch("pvd");
+    const fs::path dir = scratchDirectory("pvd");
     {
         PVDSeries series(dir / "water.pvd", 0);
         for (int i = 0; i <= 4; ++i) series.add(0.1 * i, "water_" + std::to_string(i) + ".vtp");
