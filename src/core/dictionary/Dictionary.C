@@ -229,8 +229,10 @@ std::size_t editDistance(const std::string& a, const std::string& b)
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates)
 {
+    // A plausible misspelling: at most a third of the letters (at least one) differ, and fewer
+    // than the word has, so that short words get no random hint.
     std::string best;
-    std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
+    std::size_t bestDistance = std::min(std::max<std::size_t>(1, word.size() / 3), word.size() - (word.empty() ? 0 : 1)) + 1;
     for (const std::string& c : candidates)
     {
         const std::size_t d = editDistance(word, c);
