@@ -2,7 +2,7 @@
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(VTK 9 REQUIRED COMPONENTS
-    CommonCore CommonDataModel IOXML IOGeometry FiltersModeling FiltersCore)
+    CommonCore CommonDataModel CommonTransforms IOXML IOGeometry FiltersCore FiltersGeneral FiltersModeling FiltersSources)
 find_package(GTest REQUIRED)
 
 # SuiteSparse (CHOLMOD) and hypre ship no CMake configs on Debian: locate headers and libraries.

@@ -1,1 +1,2 @@
 add_subdirectory(miscellaneous/sphdemDictionary)
+add_subdirectory(preProcessing/createParticles)

@@ -6,6 +6,13 @@ sphdem_library(particles
         kernels/Kernels.C
         io/VTKWriter.C
         io/NativeFieldIO.C
+        io/ParticleOutput.C
+        case/CaseSettings.C
+        geometry/TriSurface.C
+        geometry/Shape.C
+        generation/Lattice.C
+        generation/Generators.C
+        generation/ParticleGenerator.C
     DEPENDS
         core
         ${VTK_LIBRARIES}

@@ -1,0 +1,128 @@
+#include "TriSurface.H"
+#include "error/FatalError.H"
+
+#include <vtkCellArray.h>
+#include <vtkFeatureEdges.h>
+#include <vtkIdList.h>
+#include <vtkImplicitPolyDataDistance.h>
+#include <vtkMassProperties.h>
+#include <vtkPolyData.h>
+#include <vtkReverseSense.h>
+#include <vtkSTLReader.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkTriangleFilter.h>
+
+#include <map>
+
+namespace sphdem
+{
+
+namespace fs = std::filesystem;
+
+TriSurface::Defects TriSurface::inspect(vtkPolyData* surface)
+{
+    Defects d;
+    vtkNew<vtkFeatureEdges> edges;
+    edges->SetInputData(surface);
+    edges->BoundaryEdgesOn();
+    edges->NonManifoldEdgesOff();
+    edges->FeatureEdgesOff();
+    edges->ManifoldEdgesOff();
+    edges->Update();
+    d.openEdges = edges->GetOutput()->GetNumberOfLines();
+    edges->BoundaryEdgesOff();
+    edges->NonManifoldEdgesOn();
+    edges->Update();
+    d.nonManifoldEdges = edges->GetOutput()->GetNumberOfLines();
+    // Two triangles that share an edge must run along it in opposite directions.
+    std::map<std::pair<vtkIdType, vtkIdType>, int> directed;
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+    {
+        surface->GetCellPoints(c, ids);
+        const vtkIdType n = ids->GetNumberOfIds();
+        for (vtkIdType k = 0; k < n; ++k) ++directed[{ids->GetId(k), ids->GetId((k + 1) % n)}];
+    }
+    for (const auto& [edge, count] : directed)
+        if (count > 1) d.misorientedEdges += count - 1;
+    return d;
+}
+
+TriSurface::TriSurface(const fs::path& file, const SurfaceTransform& t)
+{
+    const std::string name = file.string();
+    if (!fs::exists(file)) throw FatalError(name, 0, "surface file not found");
+    vtkNew<vtkSTLReader> reader;
+    reader->SetFileName(name.c_str());
+    reader->MergingOn();  // shared vertices, so that edges connect triangles
+    reader->Update();
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(reader->GetOutputPort());
+    triangles->Update();
+    nTriangles_ = triangles->GetOutput()->GetNumberOfPolys();
+    if (nTriangles_ == 0) throw FatalError(name, 0, "holds no triangles (is it an STL file?)");
+
+    vtkNew<vtkTransform> transform;
+    transform->PostMultiply();
+    transform->Scale(t.scale, t.scale, t.scale);
+    transform->RotateWXYZ(t.rotationAngleDegrees, t.rotationAxis.x(), t.rotationAxis.y(), t.rotationAxis.z());
+    transform->Translate(t.translate.x(), t.translate.y(), t.translate.z());
+    vtkNew<vtkTransformPolyDataFilter> moved;
+    moved->SetTransform(transform);
+    moved->SetInputConnection(triangles->GetOutputPort());
+    moved->Update();
+    surface_ = moved->GetOutput();
+
+    const Defects d = inspect(surface_);
+    if (d.openEdges > 0 || d.nonManifoldEdges > 0)
+        throw FatalError(name, 0, "the surface is not closed: " + std::to_string(d.openEdges) + " open edges and "
+                                      + std::to_string(d.nonManifoldEdges)
+                                      + " non-manifold edges; inside and outside need a watertight surface");
+    if (d.misorientedEdges > 0)
+        throw FatalError(name, 0, "inconsistent normals: on " + std::to_string(d.misorientedEdges)
+                                      + " edges the two triangles are oriented against each other");
+
+    vtkNew<vtkMassProperties> mass;
+    mass->SetInputData(surface_);
+    mass->Update();
+    // vtkMassProperties returns |V|; the orientation follows from the signed divergence sum.
+    double signedVolume = 0;
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < surface_->GetNumberOfCells(); ++c)
+    {
+        surface_->GetCellPoints(c, ids);
+        double a[3], b[3], p[3];
+        surface_->GetPoint(ids->GetId(0), a);
+        surface_->GetPoint(ids->GetId(1), b);
+        surface_->GetPoint(ids->GetId(2), p);
+        signedVolume += (a[0] * (b[1] * p[2] - b[2] * p[1]) - a[1] * (b[0] * p[2] - b[2] * p[0])
+                         + a[2] * (b[0] * p[1] - b[1] * p[0])) / 6;
+    }
+    if (signedVolume < 0)
+    {
+        vtkNew<vtkReverseSense> reverse;
+        reverse->SetInputData(surface_);
+        reverse->ReverseCellsOn();
+        reverse->Update();
+        surface_ = reverse->GetOutput();
+    }
+    volume_ = mass->GetVolume();
+
+    distance_ = vtkSmartPointer<vtkImplicitPolyDataDistance>::New();
+    distance_->SetInput(surface_);
+    double b[6];
+    surface_->GetBounds(b);
+    lower_ = Vector3(b[0], b[2], b[4]);
+    upper_ = Vector3(b[1], b[3], b[5]);
+}
+
+TriSurface::~TriSurface() = default;
+
+double TriSurface::signedDistance(const Vector3& x) const
+{
+    double p[3] = {x.x(), x.y(), x.z()};
+    return distance_->EvaluateFunction(p);
+}
+
+}  // namespace sphdem

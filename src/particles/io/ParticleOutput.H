@@ -1,0 +1,40 @@
+#pragma once
+// Everything a write time produces for a list of particle sets: the native time directory (all
+// sets plus uniform/time, assembled under <time>.tmp and renamed when complete), then one .vtp
+// per set in VTK/ and the VTK/<set>.pvd series.
+
+#include "NativeFieldIO.H"
+#include "VTKWriter.H"
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sphdem
+{
+
+template<int Dim>
+class ParticleOutput
+{
+public:
+    // Series entries at or after `restartTime` are dropped (a continued run rewrites them).
+    ParticleOutput(std::filesystem::path caseDir, double restartTime);
+
+    // `extra(tmpDir)` adds further files to the time directory before it is renamed (e.g. the
+    // time state). Returns the time directory.
+    std::filesystem::path write(const std::string& timeName, double time, long index, StreamFormat format,
+                                const std::vector<const ParticleSet<Dim>*>& sets,
+                                const std::function<void(const std::filesystem::path&)>& extra = {});
+
+private:
+    std::filesystem::path caseDir_;
+    double restartTime_;
+    std::map<std::string, PVDSeries> series_;
+};
+
+extern template class ParticleOutput<2>;
+extern template class ParticleOutput<3>;
+
+}  // namespace sphdem

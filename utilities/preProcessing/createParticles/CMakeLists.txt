@@ -1,0 +1,1 @@
+sphdem_application(createParticles SOURCES createParticles.C DEPENDS particles)
