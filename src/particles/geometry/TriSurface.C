@@ -56,7 +56,11 @@ TriSurface::TriSurface(const fs::path& file, const SurfaceTransform& t)
     vtkNew<vtkSTLReader> reader;
     reader->SetFileName(name.c_str());
     reader->MergingOn();  // shared vertices, so that edges connect triangles
+    // VTK's own parse errors go to the log as noise; the checks below say what is wrong.
+    const int warnings = vtkObject::GetGlobalWarningDisplay();
+    vtkObject::GlobalWarningDisplayOff();
     reader->Update();
+    vtkObject::SetGlobalWarningDisplay(warnings);
     vtkNew<vtkTriangleFilter> triangles;
     triangles->SetInputConnection(reader->GetOutputPort());
     triangles->Update();
