@@ -1,3 +1,4 @@
 # Libraries depend downwards only: core <- particles <- (isph, dem, porosityModels) <- coupling.
 add_subdirectory(core)
 add_subdirectory(particles)
+add_subdirectory(isph)

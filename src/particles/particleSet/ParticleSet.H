@@ -28,6 +28,9 @@ public:
     ParticleSet(std::string name, ParticleKind kind);
     ParticleSet(const ParticleSet& other);
     ParticleSet& operator=(const ParticleSet&) = delete;
+    // Moves keep the field objects (owned through pointers), so the cached id and position stay valid.
+    ParticleSet(ParticleSet&&) noexcept = default;
+    ParticleSet& operator=(ParticleSet&&) noexcept = default;
 
     const std::string& name() const { return name_; }
     ParticleKind kind() const { return kind_; }

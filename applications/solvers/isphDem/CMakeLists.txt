@@ -1,0 +1,1 @@
+sphdem_application(isphDem SOURCES isphDem.C DEPENDS isph)

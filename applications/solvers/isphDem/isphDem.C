@@ -1,0 +1,160 @@
+// isphDem: the sphdem solver. It reads the particle sets of the start time and builds only what
+// the case contains: water and walls -> the stabilized ISPH solver. (Grains, porous zones and the
+// coupling join as their libraries land.) OpenFOAM-like log; wall time per phase at the end.
+
+#include "dictionary/Dictionary.H"
+#include "error/FatalError.H"
+#include "global/ArgList.H"
+#include "io/ParticleOutput.H"
+#include "profiling/PhaseTimers.H"
+#include "projection/IsphSolver.H"
+#include "time/Time.H"
+
+#include <chrono>
+#include <csignal>
+#include <iostream>
+
+using namespace sphdem;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+volatile std::sig_atomic_t stopSignal = 0;
+void onSignal(int signal) { stopSignal = signal; }
+
+// Dimension of the case: from the sets written at the start time.
+int caseDimension(const fs::path& timeDir)
+{
+    if (!fs::is_directory(timeDir))
+        throw FatalError(timeDir.string(), 0, "start time directory not found (run createParticles first)");
+    for (const auto& item : fs::directory_iterator(timeDir))
+        if (fs::exists(item.path() / "setProperties"))
+            return int(Dictionary::read(item.path() / "setProperties").get<label>("dimension"));
+    throw FatalError(timeDir.string(), 0, "holds no particle set (run createParticles first)");
+}
+
+// Joins several wall sets into one for the solver (walls do not move, so this happens once).
+template<int Dim>
+ParticleSet<Dim> joinWalls(const std::vector<ParticleSet<Dim>*>& walls)
+{
+    ParticleSet<Dim> all("walls", ParticleKind::wall);
+    auto& n = all.template addField<Vector<Dim>>("wallNormal");
+    auto& d = all.template addField<scalar>("wallDistance");
+    for (const ParticleSet<Dim>* w : walls)
+    {
+        const std::size_t first = all.append(w->size());
+        for (std::size_t i = 0; i < w->size(); ++i)
+        {
+            all.position()[first + i] = w->position()[i];
+            n[first + i] = w->template field<Vector<Dim>>("wallNormal")[i];
+            d[first + i] = w->template field<scalar>("wallDistance")[i];
+        }
+    }
+    return all;
+}
+
+template<int Dim>
+void run(const ArgList& args, Time& time, PhaseTimers& timers)
+{
+    const fs::path caseDir = args.caseDir();
+    std::vector<ParticleSet<Dim>> sets;
+    for (const auto& item : fs::directory_iterator(time.timePath()))
+        if (fs::exists(item.path() / "setProperties"))
+            sets.push_back(readParticleSet<Dim>(item.path(), item.path().filename().string()));
+    std::sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) { return a.name() < b.name(); });
+    ParticleSet<Dim>* water = nullptr;
+    std::vector<ParticleSet<Dim>*> walls;
+    for (auto& s : sets)
+    {
+        std::cout << "Read set " << s.name() << ": " << s.size() << ' ' << kindName(s.kind()) << " particles\n";
+        if (s.kind() == ParticleKind::fluid)
+        {
+            if (water) throw FatalError(time.timePath().string(), 0, "more than one water set ('" + water->name() + "', '" + s.name() + "'): use one");
+            water = &s;
+        }
+        else if (s.kind() == ParticleKind::wall) walls.push_back(&s);
+        else throw FatalError(time.timePath().string(), 0, "set '" + s.name() + "' holds grains: the DEM library is not part of this build yet");
+    }
+    if (!water) throw FatalError(time.timePath().string(), 0, "no water set: nothing to solve");
+    const ParticleSet<Dim> wallSet = joinWalls(walls);
+
+    const IsphSettings<Dim> settings = IsphSettings<Dim>::read(caseDir);
+    const Dictionary fvSolution = Dictionary::read(caseDir / "system" / "fvSolution");
+    IsphSolver<Dim> solver(*water, walls.empty() ? nullptr : &wallSet, settings, PressureSolver::New(fvSolution, "p"), timers);
+    std::cout << "\nStabilized ISPH: " << water->size() << " water, " << wallSet.size() << " wall particles, spacing "
+              << solver.spacing() << " m, h " << solver.smoothingLength() << " m, densityRelaxation "
+              << settings.densityRelaxation << "\n\n";
+
+    std::vector<const ParticleSet<Dim>*> outputSets;
+    for (const auto& s : sets) outputSets.push_back(&s);
+    ParticleOutput<Dim> output(caseDir, time.value());
+    const std::size_t tOutput = timers.phase("output");
+    const StreamFormat format = time.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
+    std::signal(SIGTERM, onSignal);
+    std::signal(SIGINT, onSignal);
+
+    std::cout << "Starting time loop\n\n";
+    bool warnedStep = false;
+    const double initialDeltaT = time.deltaT();
+    while (time.loop())
+    {
+        std::cout << "Courant Number max: " << solver.courantNumber(time.deltaT()) << "  deltaT = " << time.deltaT() << '\n'
+                  << "Time = " << time.timeName() << "\n\n";
+        solver.step(time.deltaT());
+        solver.lastSolve().print(std::cout, "p");
+        std::cout << "Free-surface particles = " << solver.nFreeSurface() << ", max |U| = " << solver.maxSpeed() << '\n';
+        if (stopSignal) time.writeAndStop();
+        if (time.writeTime())
+        {
+            PhaseTimers::Scope s(timers, tOutput);
+            output.write(time.timeName(), time.value(), time.timeIndex(), format, outputSets,
+                         [&](const fs::path& dir) { time.writeState(dir); });
+            time.recordWrite(time.timeName());
+            std::cout << "Writing time " << time.timeName() << '\n';
+        }
+        time.printExecutionTime(std::cout);
+        const double stable = solver.stableDeltaT(time.maxCo());
+        // A step a million times below the requested one means the flow has blown up: stop
+        // cleanly instead of crawling on towards NaN.
+        if (stable < 1e-6 * initialDeltaT)
+            throw FatalError("the stable time step fell to " + std::to_string(stable) + " s at t = " + time.timeName()
+                             + " (max |U| = " + std::to_string(solver.maxSpeed()) + " m/s): the flow is unstable");
+        if (!time.adjustTimeStep() && stable < time.deltaT() && !warnedStep)
+        {
+            warning("deltaT " + std::to_string(time.deltaT()) + " s exceeds the stable step " + std::to_string(stable)
+                    + " s (CFL, viscous and acceleration limits): using the stable step");
+            warnedStep = true;
+        }
+        time.setDeltaT(stable);
+    }
+    if (stopSignal) std::cout << "Stopped by signal " << stopSignal << " after writing time " << time.timeName() << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        ArgList args("isphDem", "Stabilized ISPH water solver with DEM grains (SPH-DEM, transmissive drag model).");
+        args.addNote("Reads the particle sets of the start time (made by createParticles) and the case\n"
+                     "dictionaries; writes time directories and VTK/<set>.pvd. SIGTERM or SIGINT write the\n"
+                     "current time and stop cleanly.");
+        if (!args.parse(argc, argv)) return 0;
+        args.printBanner(std::cout);
+        const auto start = std::chrono::steady_clock::now();
+        PhaseTimers timers;
+        Time time(args.caseDir());
+        std::cout << "Create time\n\nStarting from time " << time.timeName() << "\n\n";
+        if (caseDimension(time.timePath()) == 2) run<2>(args, time, timers);
+        else run<3>(args, time, timers);
+        timers.report(std::cout, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        std::cout << "\nEnd\n";
+        return 0;
+    }
+    catch (const std::exception& e)
+    {
+        return reportFatalError(e);
+    }
+}

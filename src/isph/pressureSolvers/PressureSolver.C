@@ -1,0 +1,141 @@
+#include "PressureSolver.H"
+#include "error/FatalError.H"
+#include "runTimeSelection/RunTimeSelection.H"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
+
+#include <iomanip>
+#include <ostream>
+
+namespace sphdem
+{
+
+void SolverPerformance::print(std::ostream& os, const std::string& field) const
+{
+    os << solverName << ":  Solving for " << field << ", Initial residual = " << std::setprecision(6) << initialResidual
+       << ", Final residual = " << finalResidual << ", No Iterations " << iterations << (converged ? "" : "  (NOT CONVERGED)")
+       << '\n';
+}
+
+void PressureSolver::readControls(const Dictionary& d)
+{
+    tolerance_ = d.getCheckedOrDefault<double>("tolerance", 1e-8, [](double t) { return t > 0 && t < 1; }, "a tolerance in (0, 1)");
+    relTol_ = d.getCheckedOrDefault<double>("relTol", 0.0, [](double t) { return t >= 0 && t < 1; }, "a relative tolerance in [0, 1)");
+    maxIter_ = d.getCheckedOrDefault<label>("maxIter", 1000, [](label n) { return n > 0; }, "an iteration limit > 0");
+    stopOnFailure_ = selectNamedOrDefault<bool>(d, "onFailure", {{"stop", true}, {"continue", false}}, "onFailure", true);
+}
+
+namespace
+{
+
+double residual(const SparseMatrix& A, const VectorX& b, const VectorX& x)
+{
+    const double norm = b.norm();
+    return norm > 0 ? (b - A * x).norm() / norm : (A * x).norm();
+}
+
+template<class Solver>
+class IterativeSolver : public PressureSolver
+{
+public:
+    IterativeSolver(const Dictionary& d, std::string name) : name_(std::move(name)) { readControls(d); }
+
+    SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) override
+    {
+        SolverPerformance p;
+        p.solverName = name_;
+        if (x.size() != b.size()) x = VectorX::Zero(b.size());
+        p.initialResidual = residual(A, b, x);
+        const double target = std::max(tolerance_, relTol_ * p.initialResidual);
+        if (p.initialResidual <= target)
+        {
+            p.finalResidual = p.initialResidual;
+            p.converged = true;
+            return p;
+        }
+        // The pattern changes every step (particles move): analyse and factorise anew.
+        solver_.compute(A);
+        if (solver_.info() != Eigen::Success)
+        {
+            p.finalResidual = p.initialResidual;
+            return p;
+        }
+        solver_.setTolerance(target);
+        solver_.setMaxIterations(maxIter_);
+        x = solver_.solveWithGuess(b, x);
+        p.iterations = solver_.iterations();
+        p.finalResidual = residual(A, b, x);
+        p.converged = solver_.info() == Eigen::Success && x.allFinite();
+        return p;
+    }
+
+private:
+    std::string name_;
+    Solver solver_;
+};
+
+class CholmodSolver : public PressureSolver
+{
+public:
+    explicit CholmodSolver(const Dictionary& d) { readControls(d); }
+    SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) override
+    {
+        SolverPerformance p;
+        p.solverName = "CHOLMOD";
+        if (x.size() != b.size()) x = VectorX::Zero(b.size());
+        p.initialResidual = residual(A, b, x);
+        const Eigen::SparseMatrix<double> columnMajor = A;
+        solver_.compute(columnMajor);
+        if (solver_.info() != Eigen::Success) return p;
+        x = solver_.solve(b);
+        p.iterations = 1;
+        p.finalResidual = residual(A, b, x);
+        p.converged = x.allFinite() && p.finalResidual <= std::max(tolerance_, relTol_ * p.initialResidual) * 10;
+        return p;
+    }
+
+private:
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> solver_;
+};
+
+
+}  // namespace
+
+std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& fvSolution, const std::string& field)
+{
+    const Dictionary& d = fvSolution.subDict("solvers").subDict(field);
+    const std::string solver = d.get<std::string>("solver");
+    const auto preconditioner = [&](const std::vector<std::string>& valid, const std::string& fallback) {
+        const std::string name = d.getOrDefault<std::string>("preconditioner", fallback);
+        if (std::find(valid.begin(), valid.end(), name) == valid.end())
+        {
+            const Entry* e = d.find("preconditioner");
+            unknownSelection("preconditioner", name, valid, e->file, e->line, d.where("preconditioner"));
+        }
+        return name;
+    };
+    if (solver == "PCG")
+    {
+        const std::string pre = preconditioner({"diagonal", "DIC", "none"}, "diagonal");
+        using Matrix = SparseMatrix;
+        if (pre == "DIC")
+            return std::make_unique<IterativeSolver<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
+                                                                            Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>>>(d, "PCG(DIC)");
+        if (pre == "none")
+            return std::make_unique<IterativeSolver<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::IdentityPreconditioner>>>(d, "PCG");
+        return std::make_unique<IterativeSolver<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>>>>(d, "PCG");
+    }
+    if (solver == "PBiCGStab")
+    {
+        const std::string pre = preconditioner({"diagonal", "DILU"}, "DILU");
+        if (pre == "DILU")
+            return std::make_unique<IterativeSolver<Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>>>>(d, "PBiCGStab(DILU)");
+        return std::make_unique<IterativeSolver<Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>>>>(d, "PBiCGStab");
+    }
+    if (solver == "CHOLMOD") return std::make_unique<CholmodSolver>(d);
+    const Entry* e = d.find("solver");
+    unknownSelection("pressure solver", solver, {"PCG", "PBiCGStab", "CHOLMOD"}, e->file, e->line, d.where("solver"));
+}
+
+}  // namespace sphdem

@@ -1,0 +1,55 @@
+#pragma once
+// Linear solvers for the pressure Poisson equation, chosen in system/fvSolution as OpenFOAM users
+// know them:  solvers { p { solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0; maxIter 1000; } }
+//   PCG        conjugate gradients; preconditioner diagonal | DIC (incomplete Cholesky) | none
+//   PBiCGStab  BiCGSTAB; preconditioner diagonal | DILU (incomplete LU)
+//   CHOLMOD    SuiteSparse's supernodal Cholesky (direct; small 2D cases)
+// The matrix is symmetric positive definite and row-major, so Eigen's sparse products run on all
+// threads. Residuals are normalised by |b| as OpenFOAM's are by its norm factor.
+
+#include "dictionary/Dictionary.H"
+
+#include <Eigen/Sparse>
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+namespace sphdem
+{
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+using VectorX = Eigen::VectorXd;
+
+struct SolverPerformance
+{
+    std::string solverName;
+    double initialResidual = 0, finalResidual = 0;
+    long iterations = 0;
+    bool converged = false;
+    // "PCG:  Solving for p, Initial residual = 1, Final residual = 9.8e-09, No Iterations 41"
+    void print(std::ostream& os, const std::string& field) const;
+};
+
+class PressureSolver
+{
+public:
+    virtual ~PressureSolver() = default;
+
+    // Solves A x = b starting from x (warm start). Does not throw on non-convergence: the caller
+    // decides from the dictionary (onFailure stop|continue).
+    virtual SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) = 0;
+
+    // Reads solvers.<field> from fvSolution; an unknown solver or preconditioner lists the valid ones.
+    static std::unique_ptr<PressureSolver> New(const Dictionary& fvSolution, const std::string& field);
+
+    bool stopOnFailure() const { return stopOnFailure_; }
+
+protected:
+    double tolerance_ = 1e-8, relTol_ = 0;
+    long maxIter_ = 1000;
+    bool stopOnFailure_ = true;
+    void readControls(const Dictionary& dict);
+};
+
+}  // namespace sphdem

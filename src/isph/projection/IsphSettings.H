@@ -1,0 +1,45 @@
+#pragma once
+// Settings of the stabilized ISPH water solver, from the case:
+//   constant/transportProperties   rho, nu
+//   constant/g                     gravity
+//   system/sphSchemes              kernel, smoothingLengthRatio
+//   system/fvSolution  ISPH { densityRelaxation 0.01; freeSurfaceThreshold 0.95;
+//                             wallCondition noSlip; }
+//   constant/domainProperties      (optional) periodic directions: min, max, periodic (x)
+
+#include "case/CaseSettings.H"
+#include "neighbours/Domain.H"
+
+#include <filesystem>
+#include <optional>
+
+namespace sphdem
+{
+
+enum class WallCondition { noSlip, slip };
+// corrected: B sum V (p_j - p_i) gradW, exact for linear fields also at the free surface;
+// symmetric: rho sum m (p_i/rho_i^2 + p_j/rho_j^2) gradW, conserves momentum exactly.
+enum class PressureGradient { corrected, symmetric };
+
+template<int Dim>
+struct IsphSettings
+{
+    double rho0 = 1000, nu = 1e-6;
+    Vector<Dim> gravity = Vector<Dim>::Zero();
+    KernelSettings kernel;
+    // Weight of the density-invariance condition in the pressure equation (0: divergence-free only).
+    double densityRelaxation = 0.01;
+    // A particle whose number density falls below this fraction of the bulk value is on the free
+    // surface (Dirichlet p = 0).
+    double freeSurfaceThreshold = 0.95;
+    WallCondition wall = WallCondition::noSlip;
+    PressureGradient gradient = PressureGradient::corrected;
+    std::optional<Domain<Dim>> periodicDomain;
+
+    static IsphSettings read(const std::filesystem::path& caseDir);
+};
+
+extern template struct IsphSettings<2>;
+extern template struct IsphSettings<3>;
+
+}  // namespace sphdem

@@ -1,0 +1,323 @@
+#include "IsphSolver.H"
+#include "error/FatalError.H"
+
+#include <Eigen/LU>
+
+#include <cmath>
+#include <sstream>
+
+namespace sphdem
+{
+
+namespace
+{
+// Number density of an undisturbed lattice at spacing dx: the bulk reference n0.
+template<int Dim, class Kernel>
+double latticeNumberDensity(const Kernel& kernel, double dx, double support)
+{
+    const int m = int(std::ceil(support / dx)) + 1;
+    std::array<int, Dim> c;
+    c.fill(-m);
+    double n = 0;
+    while (true)
+    {
+        Vector<Dim> r;
+        for (int k = 0; k < Dim; ++k) r[k] = c[k] * dx;
+        n += kernel.W(r.norm());
+        int k = 0;
+        while (k < Dim && ++c[k] > m) c[k++] = -m;
+        if (k == Dim) break;
+    }
+    return n;
+}
+}  // namespace
+
+template<int Dim>
+IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* walls, const IsphSettings<Dim>& settings,
+                            std::unique_ptr<PressureSolver> pressureSolver, PhaseTimers& timers)
+    : fluid_(fluid), walls_(walls), settings_(settings), pressureSolver_(std::move(pressureSolver)), timers_(timers),
+      tNeighbours_(timers.phase("neighbour search")), tPredictor_(timers.phase("predictor")),
+      tAssembly_(timers.phase("pressure assembly")), tSolve_(timers.phase("pressure solve")),
+      tCorrector_(timers.phase("corrector"))
+{
+    if (fluid.size() == 0) throw FatalError("water set '" + fluid.name() + "' is empty");
+    for (const char* f : {"U", "p", "mass"})
+        if (!fluid.hasField(f)) throw FatalError("water set '" + fluid.name() + "' has no field '" + f + "' (made by createParticles?)");
+    if (walls)
+        for (const char* f : {"wallNormal", "wallDistance"})
+            if (!walls->hasField(f)) throw FatalError("wall set '" + walls->name() + "' has no field '" + f + "'");
+    fluid.template addField<scalar>("rho", settings.rho0);
+    fluid.template addField<scalar>("freeSurface");
+    volume0_ = fluid.template field<scalar>("mass")[0] / settings.rho0;
+    dx_ = std::pow(volume0_, 1.0 / Dim);
+    h_ = settings.kernel.smoothingLengthRatio * dx_;
+    support_ = supportRatio(settings.kernel.kernel) * h_;
+    n0_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) { return latticeNumberDensity<Dim>(k, dx_, support_); });
+}
+
+template<int Dim>
+Domain<Dim> IsphSolver<Dim>::searchDomain() const
+{
+    if (settings_.periodicDomain) return *settings_.periodicDomain;
+    Domain<Dim> d;
+    d.lower = d.upper = all_.front();
+    for (const auto& x : all_)
+    {
+        d.lower = d.lower.cwiseMin(x);
+        d.upper = d.upper.cwiseMax(x);
+    }
+    d.lower.array() -= support_;
+    d.upper.array() += support_;
+    return d;
+}
+
+template<int Dim>
+void IsphSolver<Dim>::step(double dt)
+{
+    withKernel<Dim>(settings_.kernel.kernel, h_, [&](const auto& kernel) { stepWith(kernel, dt); });
+}
+
+template<int Dim>
+template<class Kernel>
+void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
+{
+    const std::size_t nf = fluid_.size();
+    const std::size_t nw = walls_ ? walls_->size() : 0;
+    auto& x = fluid_.position();
+    auto& u = fluid_.template field<Vector<Dim>>("U");
+    auto& p = fluid_.template field<scalar>("p");
+    const double rho0 = settings_.rho0, nu = settings_.nu;
+    const Vector<Dim> g = settings_.gravity;
+    const double eta2 = 0.01 * h_ * h_;
+    const double R = support_;
+    const bool noSlip = settings_.wall == WallCondition::noSlip;
+    static const std::vector<Vector<Dim>> none;
+    const auto& wallNormal = walls_ ? walls_->template field<Vector<Dim>>("wallNormal") : none;
+    static const std::vector<double> noDistance;
+    const auto& wallDistance = walls_ ? walls_->template field<scalar>("wallDistance") : noDistance;
+    const double V = volume0_;
+
+    // ---- neighbours: one list per step, 10% skin for the move to x*
+    {
+        PhaseTimers::Scope s(timers_, tNeighbours_);
+        all_.resize(nf + nw);
+        std::copy(x.begin(), x.end(), all_.begin());
+        if (walls_) std::copy(walls_->position().begin(), walls_->position().end(), all_.begin() + long(nf));
+        const Domain<Dim> domain = searchDomain();
+        cells_.build(all_, 1.1 * R, domain);
+        buildPairList(x, all_, cells_, 1.1 * R, true, pairs_);
+    }
+    const Domain<Dim>& domain = cells_.domain();
+    const auto disp = [&](const Vector<Dim>& a, const Vector<Dim>& b) {
+        return domain.anyPeriodic() ? domain.displacement(a, b) : Vector<Dim>(a - b);
+    };
+
+    // ---- 1. predictor
+    {
+        PhaseTimers::Scope s(timers_, tPredictor_);
+        uStar_.resize(nf);
+        xOld_ = x;
+#pragma omp parallel for schedule(static)
+        for (long li = 0; li < long(nf); ++li)
+        {
+            const std::size_t i = std::size_t(li);
+            Vector<Dim> a = g;
+            for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+            {
+                const unsigned j = pairs_.neighbours[q];
+                const Vector<Dim> r = disp(x[i], all_[j]);
+                const double rn = r.norm();
+                if (rn >= R || rn == 0) continue;
+                const double F = kernel.dWdr(rn) * rn / (rn * rn + eta2);
+                Vector<Dim> du;
+                if (j < nf) du = u[i] - u[j];
+                else
+                {
+                    // Mirror across the true wall surface (Morris et al. 1997), beta capped at 1.5.
+                    const std::size_t w = j - nf;
+                    const Vector<Dim>& n = wallNormal[w];
+                    const double di = std::max(r.dot(n) - wallDistance[w], 0.1 * dx_);
+                    const double beta = std::min(1.5, 1 + wallDistance[w] / di);
+                    du = noSlip ? Vector<Dim>(beta * u[i]) : Vector<Dim>(beta * u[i].dot(n) * n);
+                }
+                a += 2 * nu * V * F * du;
+            }
+            uStar_[i] = u[i] + dt * a;
+        }
+        for (std::size_t i = 0; i < nf; ++i)
+        {
+            all_[i] = x[i] + dt * uStar_[i];
+            if (settings_.periodicDomain) settings_.periodicDomain->wrap(all_[i]);
+        }
+    }
+
+    // ---- 2.-3. free surface and the pressure equation at x*
+    {
+        PhaseTimers::Scope s(timers_, tAssembly_);
+        numberDensity_.assign(nf, 0);
+        auto& surface = fluid_.template field<scalar>("freeSurface");
+#pragma omp parallel for schedule(static)
+        for (long li = 0; li < long(nf); ++li)
+        {
+            const std::size_t i = std::size_t(li);
+            double n = kernel.W(0);
+            for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+                n += kernel.W(disp(all_[i], all_[pairs_.neighbours[q]]).norm());
+            numberDensity_[i] = n;
+            surface[i] = n < settings_.freeSurfaceThreshold * n0_ ? 1.0 : 0.0;
+        }
+        row_.assign(nf, -1);
+        long rows = 0;
+        for (std::size_t i = 0; i < nf; ++i)
+            if (surface[i] == 0) row_[i] = rows++;
+        // A closed or periodic box has no free surface: pin the first particle's pressure (the
+        // pressure is defined up to a constant there).
+        if (rows == long(nf) && rows > 0)
+        {
+            surface[0] = 1;
+            for (std::size_t i = 0; i < nf; ++i) --row_[i];
+            row_[0] = -1;
+            --rows;
+        }
+        nSurface_ = nf - std::size_t(rows);
+        triplets_.clear();
+        rhs_.setZero(rows);
+        pressure_.resize(rows);
+        const double alpha = settings_.densityRelaxation;
+        for (std::size_t i = 0; i < nf; ++i)
+        {
+            const long ri = row_[i];
+            if (ri < 0) continue;
+            double diagonal = 0, divergence = 0, wallFlux = 0;
+            for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+            {
+                const unsigned j = pairs_.neighbours[q];
+                const Vector<Dim> r = disp(all_[i], all_[j]);
+                const double rn = r.norm();
+                if (rn >= R || rn == 0) continue;
+                const double dW = kernel.dWdr(rn);
+                const Vector<Dim> gradW = dW / rn * r;
+                const double A = 2 * V * dW * rn / (rn * rn + eta2);  // < 0
+                if (j < nf)
+                {
+                    divergence += V * (uStar_[j] - uStar_[i]).dot(gradW);
+                    diagonal -= A;
+                    if (row_[j] >= 0) triplets_.emplace_back(ri, row_[j], A);
+                }
+                else
+                {
+                    // The projection's wall condition dp/dn = rho0/dt (u* - u_w).n through a ghost
+                    // pressure p_w = p_i + rho0/dt (u*.n)(n.(x_w - x_i)); walls then add no
+                    // velocity jump to the divergence (that would count the same flux twice).
+                    // Both signs of u*.n: stopping only the water that moves in would ratchet the
+                    // water away from the walls (measured: a drift off the side walls of a tank).
+                    const Vector<Dim>& n = wallNormal[j - nf];
+                    const double un = uStar_[i].dot(n);
+                    wallFlux += A * rho0 / dt * un * n.dot(r);
+                }
+            }
+            if (diagonal <= 0) diagonal = 1;  // isolated from other water: keep the row regular
+            triplets_.emplace_back(ri, ri, diagonal);
+            const double source = divergence / dt + alpha * (1 - numberDensity_[i] / n0_) / (dt * dt);
+            rhs_[ri] = -rho0 * source + wallFlux;
+            pressure_[ri] = p[i];
+        }
+        matrix_.resize(rows, rows);
+        matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+    }
+    {
+        PhaseTimers::Scope s(timers_, tSolve_);
+        lastSolve_ = pressureSolver_->solve(matrix_, rhs_, pressure_);
+        if (!lastSolve_.converged && pressureSolver_->stopOnFailure())
+        {
+            std::ostringstream os;
+            os << "the pressure solve did not converge (" << lastSolve_.solverName << ", final residual "
+               << lastSolve_.finalResidual << " after " << lastSolve_.iterations
+               << " iterations); raise maxIter, or set onFailure continue in system/fvSolution solvers.p";
+            throw FatalError(os.str());
+        }
+    }
+
+    // ---- 4. corrector
+    {
+        PhaseTimers::Scope s(timers_, tCorrector_);
+        for (std::size_t i = 0; i < nf; ++i) p[i] = row_[i] >= 0 ? pressure_[row_[i]] : 0.0;
+        auto& rho = fluid_.template field<scalar>("rho");
+        const bool symmetric = settings_.gradient == PressureGradient::symmetric;
+        double maxSpeed = 0, maxAcceleration = 0;
+#pragma omp parallel for schedule(static) reduction(max : maxSpeed, maxAcceleration)
+        for (long li = 0; li < long(nf); ++li)
+        {
+            const std::size_t i = std::size_t(li);
+            // grad p = B sum V (p_j - p_i) gradW with B = [sum V (x_j - x_i) (x) gradW]^-1: exact for
+            // linear pressure fields also where the support is cut (free surface), unlike the plain
+            // symmetric form, which there feels about half the hydrostatic gradient.
+            Vector<Dim> sum = Vector<Dim>::Zero();
+            Tensor<Dim> moment = Tensor<Dim>::Zero();
+            for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+            {
+                const unsigned j = pairs_.neighbours[q];
+                const Vector<Dim> r = disp(all_[i], all_[j]);
+                const double rn = r.norm();
+                if (rn >= R || rn == 0) continue;
+                const Vector<Dim> gradW = kernel.dWdr(rn) / rn * r;
+                const double dp = j < nf ? p[j] - p[i] : -rho0 * g.dot(r);
+                sum += V * (symmetric ? dp + 2 * p[i] : dp) * gradW;
+                if (!symmetric) moment -= V * r * gradW.transpose();
+            }
+            if (symmetric)
+            {
+                const Vector<Dim> uNew = uStar_[i] - dt / rho0 * sum;
+                maxAcceleration = std::max(maxAcceleration, ((uNew - u[i]) / dt).norm());
+                u[i] = uNew;
+                maxSpeed = std::max(maxSpeed, uNew.norm());
+                rho[i] = rho0 * numberDensity_[i] / n0_;
+                continue;
+            }
+            Tensor<Dim> B;
+            bool invertible = false;
+            double determinant = 0;
+            moment.computeInverseAndDetWithCheck(B, determinant, invertible);
+            // A splash with few neighbours has a near-singular moment: use the plain sum there.
+            const Vector<Dim> gradP = invertible && std::abs(determinant) > 0.1 ? Vector<Dim>(B * sum) : sum;
+            const Vector<Dim> uNew = uStar_[i] - dt / rho0 * gradP;
+            maxAcceleration = std::max(maxAcceleration, ((uNew - u[i]) / dt).norm());
+            u[i] = uNew;
+            maxSpeed = std::max(maxSpeed, uNew.norm());
+            rho[i] = rho0 * numberDensity_[i] / n0_;
+        }
+        for (std::size_t i = 0; i < nf; ++i)
+        {
+            x[i] = xOld_[i] + dt * u[i];
+            if (settings_.periodicDomain) settings_.periodicDomain->wrap(x[i]);
+        }
+        maxSpeed_ = maxSpeed;
+        maxAcceleration_ = maxAcceleration;
+        // A non-finite state stops the run here, naming a particle, instead of spreading NaN.
+        if (!std::isfinite(maxSpeed) || !std::isfinite(maxAcceleration))
+            for (std::size_t i = 0; i < nf; ++i)
+                if (!u[i].allFinite() || !std::isfinite(p[i]))
+                {
+                    std::ostringstream os;
+                    os << "water particle id " << fluid_.id()[i] << " at (" << xOld_[i].transpose()
+                       << ") has a non-finite velocity or pressure after the step of " << dt << " s";
+                    throw FatalError(os.str());
+                }
+    }
+}
+
+template<int Dim>
+double IsphSolver<Dim>::stableDeltaT(double maxCo) const
+{
+    double dt = std::numeric_limits<double>::max();
+    if (maxSpeed_ > 0) dt = std::min(dt, maxCo * h_ / maxSpeed_);
+    if (settings_.nu > 0) dt = std::min(dt, 0.125 * h_ * h_ / settings_.nu);
+    const double a = std::max(maxAcceleration_, settings_.gravity.norm());
+    if (a > 0) dt = std::min(dt, 0.25 * std::sqrt(h_ / a));
+    return dt;
+}
+
+template class IsphSolver<2>;
+template class IsphSolver<3>;
+
+}  // namespace sphdem

@@ -1,0 +1,78 @@
+#pragma once
+// Stabilized ISPH (Asai et al. 2012) for one water set and its walls. One step:
+//  1. predictor   u* = u + dt (g + nu lap u), x* = x + dt u*       (Morris viscosity; walls mirror
+//                 the velocity across the true wall surface: no-slip or slip)
+//  2. free surface: number density below freeSurfaceThreshold * bulk -> Dirichlet p = 0
+//  3. pressure    lap p / rho0 = div u* / dt + alpha (1 - n*/n0) / dt^2   (alpha: densityRelaxation)
+//                 walls enter as the projection's Neumann condition dp/dn = rho0/dt (u* - u_w).n
+//                 through ghost pressures, so the matrix stays symmetric positive definite and a
+//                 hydrostatic state is an exact discrete solution;
+//                 in the pressure gradient walls carry the ghost p_w = p_i + rho0 g.(x_w - x_i)
+//  4. corrector   u = u* - dt grad p / rho0 (gradient with kernel correction), x = x_old + dt u
+// One pair list per step (with a skin) serves every sweep; the pair loops run on the concrete
+// kernel type (no virtual calls).
+
+#include "IsphSettings.H"
+#include "neighbours/PairList.H"
+#include "particleSet/ParticleSet.H"
+#include "pressureSolvers/PressureSolver.H"
+#include "profiling/PhaseTimers.H"
+
+#include <memory>
+#include <vector>
+
+namespace sphdem
+{
+
+template<int Dim>
+class IsphSolver
+{
+public:
+    IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* walls, const IsphSettings<Dim>& settings,
+               std::unique_ptr<PressureSolver> pressureSolver, PhaseTimers& timers);
+
+    // Advances the water by dt. Throws FatalError if the pressure solve fails (and the dictionary
+    // says stop) or if a velocity or pressure stops being finite (naming the particle).
+    void step(double dt);
+
+    // The largest stable step: CFL (maxCo), viscous and acceleration limits.
+    double stableDeltaT(double maxCo) const;
+
+    const SolverPerformance& lastSolve() const { return lastSolve_; }
+    double spacing() const { return dx_; }
+    double smoothingLength() const { return h_; }
+    double maxSpeed() const { return maxSpeed_; }
+    double courantNumber(double dt) const { return maxSpeed_ * dt / h_; }
+    std::size_t nFreeSurface() const { return nSurface_; }
+
+private:
+    template<class Kernel> void stepWith(const Kernel& kernel, double dt);
+    Domain<Dim> searchDomain() const;
+
+    ParticleSet<Dim>& fluid_;
+    const ParticleSet<Dim>* walls_;
+    IsphSettings<Dim> settings_;
+    std::unique_ptr<PressureSolver> pressureSolver_;
+    PhaseTimers& timers_;
+    std::size_t tNeighbours_, tPredictor_, tAssembly_, tSolve_, tCorrector_;
+
+    double dx_ = 0, h_ = 0, support_ = 0, n0_ = 0, volume0_ = 0;
+    double maxSpeed_ = 0, maxAcceleration_ = 0;
+    std::size_t nSurface_ = 0;
+    SolverPerformance lastSolve_;
+
+    // Work arrays kept between steps (no allocation once sizes settle).
+    std::vector<Vector<Dim>> all_, uStar_, xOld_;
+    std::vector<double> numberDensity_;
+    std::vector<long> row_;
+    std::vector<Eigen::Triplet<double>> triplets_;
+    CellList<Dim> cells_;
+    PairList pairs_;
+    SparseMatrix matrix_;
+    VectorX rhs_, pressure_;
+};
+
+extern template class IsphSolver<2>;
+extern template class IsphSolver<3>;
+
+}  // namespace sphdem
