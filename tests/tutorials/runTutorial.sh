@@ -8,7 +8,8 @@ trap 'rm -rf "$work"' EXIT
 cp -r "$project/tutorials/$name" "$work/$name"
 cp "$project/tutorials/RunFunctions" "$work/"
 export SPHDEM_PROJECT_DIR=$project
-(cd "$work/$name" && ./Allrun)
+# A clean copy: results left in the source tree must not stand in for a run.
+(cd "$work/$name" && ./Allclean > /dev/null && ./Allrun)
 check="$project/tests/tutorials/check_$name.py"
 if [ -f "$check" ]; then "$python" "$check" "$work/$name"; fi
 echo "tutorial $name: ran and passed its checks"

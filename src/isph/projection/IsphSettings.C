@@ -27,10 +27,7 @@ IsphSettings<Dim> IsphSettings<Dim>::read(const fs::path& caseDir)
         s.wall = selectNamedOrDefault<WallCondition>(*isph, "wallCondition",
                                                      {{"noSlip", WallCondition::noSlip}, {"slip", WallCondition::slip}},
                                                      "wallCondition", WallCondition::noSlip);
-        s.gradient = selectNamedOrDefault<PressureGradient>(*isph, "pressureGradient",
-                                                            {{"corrected", PressureGradient::corrected}, {"symmetric", PressureGradient::symmetric}},
-                                                            "pressureGradient", PressureGradient::corrected);
-        isph->warnUnknownKeys({"densityRelaxation", "freeSurfaceThreshold", "wallCondition", "pressureGradient"});
+        isph->warnUnknownKeys({"densityRelaxation", "freeSurfaceThreshold", "wallCondition"});
     }
     const fs::path domainFile = caseDir / "constant" / "domainProperties";
     if (fs::exists(domainFile))

@@ -17,9 +17,7 @@ namespace sphdem
 {
 
 enum class WallCondition { noSlip, slip };
-// corrected: B sum V (p_j - p_i) gradW, exact for linear fields also at the free surface;
-// symmetric: rho sum m (p_i/rho_i^2 + p_j/rho_j^2) gradW, conserves momentum exactly.
-enum class PressureGradient { corrected, symmetric };
+
 
 template<int Dim>
 struct IsphSettings
@@ -33,7 +31,6 @@ struct IsphSettings
     // surface (Dirichlet p = 0).
     double freeSurfaceThreshold = 0.95;
     WallCondition wall = WallCondition::noSlip;
-    PressureGradient gradient = PressureGradient::corrected;
     std::optional<Domain<Dim>> periodicDomain;
 
     static IsphSettings read(const std::filesystem::path& caseDir);

@@ -243,36 +243,51 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         PhaseTimers::Scope s(timers_, tCorrector_);
         for (std::size_t i = 0; i < nf; ++i) p[i] = row_[i] >= 0 ? pressure_[row_[i]] : 0.0;
         auto& rho = fluid_.template field<scalar>("rho");
-        const bool symmetric = settings_.gradient == PressureGradient::symmetric;
+        // Distance of each water particle to the nearest wall surface (through the closest wall
+        // particle's normal and distance to the true surface).
+        nearestWall.assign(nf, -1);
+        wallGap.assign(nf, std::numeric_limits<double>::max());
+        if (nw > 0)
+#pragma omp parallel for schedule(static)
+            for (long li = 0; li < long(nf); ++li)
+            {
+                const std::size_t i = std::size_t(li);
+                double closest = std::numeric_limits<double>::max();
+                for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+                {
+                    const unsigned j = pairs_.neighbours[q];
+                    if (j < nf) continue;
+                    const Vector<Dim> r = disp(all_[i], all_[j]);
+                    if (r.squaredNorm() < closest)
+                    {
+                        closest = r.squaredNorm();
+                        nearestWall[i] = long(j - nf);
+                        wallGap[i] = r.dot(wallNormal[j - nf]) - wallDistance[j - nf];
+                    }
+                }
+            }
         double maxSpeed = 0, maxAcceleration = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxSpeed, maxAcceleration)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
-            // grad p = B sum V (p_j - p_i) gradW with B = [sum V (x_j - x_i) (x) gradW]^-1: exact for
-            // linear pressure fields also where the support is cut (free surface), unlike the plain
-            // symmetric form, which there feels about half the hydrostatic gradient.
+            // grad p = B sum V (p_j - p_i) gradW over the water neighbours, with
+            // B = [sum V (x_j - x_i) (x) gradW]^-1 over the same neighbours: exact for linear
+            // pressure fields also where the support is cut by the free surface or a wall. Walls act
+            // through the pressure equation only; a ghost pressure here would hold up the water
+            // beside a wall hydrostatically even while it falls (measured in the dam break).
             Vector<Dim> sum = Vector<Dim>::Zero();
             Tensor<Dim> moment = Tensor<Dim>::Zero();
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
             {
                 const unsigned j = pairs_.neighbours[q];
+                if (j >= nf) continue;
                 const Vector<Dim> r = disp(all_[i], all_[j]);
                 const double rn = r.norm();
                 if (rn >= R || rn == 0) continue;
                 const Vector<Dim> gradW = kernel.dWdr(rn) / rn * r;
-                const double dp = j < nf ? p[j] - p[i] : -rho0 * g.dot(r);
-                sum += V * (symmetric ? dp + 2 * p[i] : dp) * gradW;
-                if (!symmetric) moment -= V * r * gradW.transpose();
-            }
-            if (symmetric)
-            {
-                const Vector<Dim> uNew = uStar_[i] - dt / rho0 * sum;
-                maxAcceleration = std::max(maxAcceleration, ((uNew - u[i]) / dt).norm());
-                u[i] = uNew;
-                maxSpeed = std::max(maxSpeed, uNew.norm());
-                rho[i] = rho0 * numberDensity_[i] / n0_;
-                continue;
+                sum += V * (p[j] - p[i]) * gradW;
+                moment -= V * r * gradW.transpose();
             }
             Tensor<Dim> B;
             bool invertible = false;
@@ -280,7 +295,16 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             moment.computeInverseAndDetWithCheck(B, determinant, invertible);
             // A splash with few neighbours has a near-singular moment: use the plain sum there.
             const Vector<Dim> gradP = invertible && std::abs(determinant) > 0.1 ? Vector<Dim>(B * sum) : sum;
-            const Vector<Dim> uNew = uStar_[i] - dt / rho0 * gradP;
+            Vector<Dim> uNew = uStar_[i] - dt / rho0 * gradP;
+            // Kinematic no-penetration: within half a spacing of a wall surface, water does not
+            // move further into it. The pressure condition cannot act on free-surface particles
+            // (a thin front running along a floor), which otherwise cross the wall.
+            if (nearestWall[i] >= 0)
+            {
+                const Vector<Dim>& n = wallNormal[std::size_t(nearestWall[i])];
+                const double un = uNew.dot(n);
+                if (un < 0 && wallGap[i] < 0.5 * dx_) uNew -= un * n;
+            }
             maxAcceleration = std::max(maxAcceleration, ((uNew - u[i]) / dt).norm());
             u[i] = uNew;
             maxSpeed = std::max(maxSpeed, uNew.norm());
@@ -293,6 +317,19 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         }
         maxSpeed_ = maxSpeed;
         maxAcceleration_ = maxAcceleration;
+        // Depth of the water along gravity, for the speed of its surface waves.
+        const double gn = g.norm();
+        if (gn > 0)
+        {
+            double lo = std::numeric_limits<double>::max(), hi = -lo;
+            for (std::size_t i = 0; i < nf; ++i)
+            {
+                const double z = -x[i].dot(g) / gn;
+                lo = std::min(lo, z);
+                hi = std::max(hi, z);
+            }
+            waveSpeed_ = std::sqrt(gn * (hi - lo + dx_));
+        }
         // A non-finite state stops the run here, naming a particle, instead of spreading NaN.
         if (!std::isfinite(maxSpeed) || !std::isfinite(maxAcceleration))
             for (std::size_t i = 0; i < nf; ++i)
@@ -311,6 +348,11 @@ double IsphSolver<Dim>::stableDeltaT(double maxCo) const
 {
     double dt = std::numeric_limits<double>::max();
     if (maxSpeed_ > 0) dt = std::min(dt, maxCo * h_ / maxSpeed_);
+    // The free surface moves explicitly, so its fastest gravity waves, sqrt(g depth), bound the
+    // step too. Measured on a still tank (40 particles deep, h = 1.3 dx): Courant numbers of the
+    // wave speed of 0.2 and above let a sloshing mode grow; 0.1 damps it (velocities fall to
+    // 2e-5 m/s over 1 s). Hence at most 0.1 whatever maxCo says.
+    if (waveSpeed_ > 0) dt = std::min(dt, std::min(maxCo, 0.1) * h_ / (maxSpeed_ + waveSpeed_));
     if (settings_.nu > 0) dt = std::min(dt, 0.125 * h_ * h_ / settings_.nu);
     const double a = std::max(maxAcceleration_, settings_.gravity.norm());
     if (a > 0) dt = std::min(dt, 0.25 * std::sqrt(h_ / a));

@@ -6,9 +6,10 @@
 //  3. pressure    lap p / rho0 = div u* / dt + alpha (1 - n*/n0) / dt^2   (alpha: densityRelaxation)
 //                 walls enter as the projection's Neumann condition dp/dn = rho0/dt (u* - u_w).n
 //                 through ghost pressures, so the matrix stays symmetric positive definite and a
-//                 hydrostatic state is an exact discrete solution;
-//                 in the pressure gradient walls carry the ghost p_w = p_i + rho0 g.(x_w - x_i)
-//  4. corrector   u = u* - dt grad p / rho0 (gradient with kernel correction), x = x_old + dt u
+//                 hydrostatic state is an exact discrete solution
+//  4. corrector   u = u* - dt grad p / rho0 (kernel-corrected gradient over the water
+//                 neighbours), x = x_old + dt u; within half a spacing of a wall the velocity
+//                 into the wall is removed
 // One pair list per step (with a skin) serves every sweep; the pair loops run on the concrete
 // kernel type (no virtual calls).
 
@@ -35,7 +36,8 @@ public:
     // says stop) or if a velocity or pressure stops being finite (naming the particle).
     void step(double dt);
 
-    // The largest stable step: CFL (maxCo), viscous and acceleration limits.
+    // The largest stable step: CFL (maxCo, with flow speed plus surface-wave speed), viscous and
+    // acceleration limits.
     double stableDeltaT(double maxCo) const;
 
     const SolverPerformance& lastSolve() const { return lastSolve_; }
@@ -57,14 +59,15 @@ private:
     std::size_t tNeighbours_, tPredictor_, tAssembly_, tSolve_, tCorrector_;
 
     double dx_ = 0, h_ = 0, support_ = 0, n0_ = 0, volume0_ = 0;
-    double maxSpeed_ = 0, maxAcceleration_ = 0;
+    double maxSpeed_ = 0, maxAcceleration_ = 0, waveSpeed_ = 0;
     std::size_t nSurface_ = 0;
     SolverPerformance lastSolve_;
 
     // Work arrays kept between steps (no allocation once sizes settle).
     std::vector<Vector<Dim>> all_, uStar_, xOld_;
     std::vector<double> numberDensity_;
-    std::vector<long> row_;
+    std::vector<long> row_, nearestWall;
+    std::vector<double> wallGap;
     std::vector<Eigen::Triplet<double>> triplets_;
     CellList<Dim> cells_;
     PairList pairs_;

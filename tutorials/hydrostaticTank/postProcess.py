@@ -1,0 +1,41 @@
+"""Hydrostatic tank: pressure against p = rho g (H - y) at the last time, the free-surface drift and
+the largest velocity; writes postProcessing/hydrostatics/ (CSV) and a PNG. With --check it exits
+non-zero when a bound of the validation is broken (pressure L2 error 2% of rho g H, surface drift
+0.5 dx, velocity 1% of sqrt(g H))."""
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "utilities" / "postProcessing"))
+import numpy as np
+import sphdemPost
+
+case = Path(sys.argv[1]) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else Path(__file__).parent
+rho, g, H, dx = 1000.0, 9.81, 0.1, 0.0025
+t, water = sphdemPost.latest(case, "water")
+y, p, U = water["position"][:, 1], water["p"], water["U"]
+exact = rho * g * (H - y)
+l2 = np.sqrt(np.mean((p - exact) ** 2)) / (rho * g * H)
+surface = water["freeSurface"] > 0
+top0 = H - dx / 2
+drift = abs(np.mean(y[surface & (y > H - 2 * dx)]) - top0) / dx
+speed = np.max(np.linalg.norm(U, axis=1)) / np.sqrt(g * H)
+order = np.argsort(y)
+sphdemPost.write_csv(case / "postProcessing" / "hydrostatics" / "pressureProfile.csv", "y_m,p_Pa,p_exact_Pa",
+                     [y[order], p[order], exact[order]], f"sphdem hydrostaticTank at t = {t} s; exact p = rho g (H - y)")
+print(f"t = {t:g} s: pressure L2 error {100 * l2:.3f}% of rho g H, surface drift {drift:.3f} dx, "
+      f"max |U| {100 * speed:.4f}% of sqrt(gH)")
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+fig, ax = plt.subplots(figsize=(5, 5))
+ax.plot(p, y, ".", ms=2, label="sphdem (every particle)")
+ax.plot(rho * g * (H - np.linspace(0, H, 50)), np.linspace(0, H, 50), "k-", label="rho g (H - y)")
+ax.set_xlabel("p [Pa]"); ax.set_ylabel("y [m]"); ax.legend(); ax.set_title(f"hydrostatic tank, t = {t:g} s")
+fig.tight_layout(); fig.savefig(case / "postProcessing" / "hydrostatics" / "pressureProfile.png", dpi=100)
+
+if "--check" in sys.argv:
+    failures = [name for name, value, bound in [("pressure L2", l2, 0.02), ("surface drift", drift, 0.5), ("velocity", speed, 0.01)]
+                if not value < bound]
+    if failures:
+        sys.exit("validation bounds broken: " + ", ".join(failures))
