@@ -1,0 +1,1 @@
+sphdem_test(testPressureSolvers SOURCES testPressureSolvers.C DEPENDS isph LABELS isph)

@@ -1,0 +1,100 @@
+// The pressure solvers of system/fvSolution on an SPD system of the pressure equation's kind
+// (a 2D five-point Laplacian with Dirichlet rows removed): each recovers a known solution to its
+// tolerance, and bad solver dictionaries are refused with the valid names.
+
+#include "pressureSolvers/PressureSolver.H"
+#include "testHelpers.H"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+using namespace sphdem;
+using sphdem::test::errorOf;
+
+namespace
+{
+
+SparseMatrix laplacian(int n)
+{
+    std::vector<Eigen::Triplet<double>> t;
+    const auto id = [n](int i, int j) { return i * n + j; };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+        {
+            t.emplace_back(id(i, j), id(i, j), 4.0);
+            if (i > 0) t.emplace_back(id(i, j), id(i - 1, j), -1.0);
+            if (i + 1 < n) t.emplace_back(id(i, j), id(i + 1, j), -1.0);
+            if (j > 0) t.emplace_back(id(i, j), id(i, j - 1), -1.0);
+            if (j + 1 < n) t.emplace_back(id(i, j), id(i, j + 1), -1.0);
+        }
+    SparseMatrix A(n * n, n * n);
+    A.setFromTriplets(t.begin(), t.end());
+    return A;
+}
+
+std::unique_ptr<PressureSolver> solver(const std::string& entries)
+{
+    static Dictionary d;
+    d = Dictionary::parse("solvers { p { " + entries + " } }", "system/fvSolution");
+    return PressureSolver::New(d, "p");
+}
+
+}  // namespace
+
+TEST(PressureSolvers, everySolverRecoversTheSolution)
+{
+    const SparseMatrix A = laplacian(60);
+    VectorX exact(A.rows());
+    for (long i = 0; i < exact.size(); ++i) exact[i] = std::sin(0.01 * double(i)) + 0.5;
+    const VectorX b = A * exact;
+    for (const char* entries : {"solver PCG; preconditioner DIC; tolerance 1e-10;", "solver PCG; preconditioner diagonal; tolerance 1e-10;",
+                                "solver PCG; preconditioner none; tolerance 1e-10;", "solver PBiCGStab; preconditioner DILU; tolerance 1e-10;",
+                                "solver PBiCGStab; preconditioner diagonal; tolerance 1e-10;", "solver CHOLMOD;"})
+    {
+        VectorX x = VectorX::Zero(b.size());
+        const SolverPerformance p = solver(entries)->solve(A, b, x);
+        EXPECT_TRUE(p.converged) << entries;
+        // Residual 1e-10 and the condition number of this Laplacian (~1.5e3) bound the error by ~1e-6.
+        EXPECT_LT((x - exact).norm() / exact.norm(), 1e-6) << entries;
+        EXPECT_LE(p.finalResidual, 1e-9) << entries;
+    }
+}
+
+TEST(PressureSolvers, warmStartAndLogLine)
+{
+    const SparseMatrix A = laplacian(30);
+    const VectorX b = VectorX::Ones(A.rows());
+    auto pcg = solver("solver PCG; preconditioner DIC; tolerance 1e-8;");
+    VectorX x = VectorX::Zero(b.size());
+    const SolverPerformance cold = pcg->solve(A, b, x);
+    const SolverPerformance warm = pcg->solve(A, b, x);
+    EXPECT_GT(cold.iterations, 5);
+    EXPECT_EQ(warm.iterations, 0);  // already converged: no iteration
+    std::ostringstream os;
+    cold.print(os, "p");
+    EXPECT_NE(os.str().find("PCG(DIC):  Solving for p, Initial residual = 1, Final residual = "), std::string::npos) << os.str();
+    EXPECT_NE(os.str().find("No Iterations"), std::string::npos);
+}
+
+TEST(PressureSolvers, nonConvergenceIsReported)
+{
+    const SparseMatrix A = laplacian(40);
+    VectorX x = VectorX::Zero(A.rows());
+    const SolverPerformance p = solver("solver PCG; preconditioner none; tolerance 1e-12; maxIter 3; onFailure continue;")->solve(A, VectorX::Ones(A.rows()), x);
+    EXPECT_FALSE(p.converged);
+    EXPECT_EQ(p.iterations, 3);
+    EXPECT_FALSE(solver("solver PCG; maxIter 3; onFailure continue;")->stopOnFailure());
+}
+
+TEST(PressureSolvers, badDictionariesAreRefused)
+{
+    std::string e = errorOf([] { solver("solver GAMG;"); });
+    EXPECT_NE(e.find("Unknown pressure solver type 'GAMG'. Valid pressure solver types are: (PCG PBiCGStab CHOLMOD)"), std::string::npos) << e;
+    e = errorOf([] { solver("solver PCG; preconditioner DILU;"); });
+    EXPECT_NE(e.find("Unknown preconditioner type 'DILU'. Valid preconditioner types are: (diagonal DIC none)"), std::string::npos) << e;
+    e = errorOf([] { solver("solver PCG; tolerance 2;"); });
+    EXPECT_NE(e.find("entry 'solvers.p.tolerance': expected a tolerance in (0, 1), found 2"), std::string::npos) << e;
+    e = errorOf([] { solver("solver PCG; onFailure ignore;"); });
+    EXPECT_NE(e.find("Unknown onFailure type 'ignore'. Valid onFailure types are: (stop continue)"), std::string::npos) << e;
+}
