@@ -1,5 +1,5 @@
-"""damBreak geometry: the water column a x 2a at spacing a/40 and an open tank with three wall
-layers, read back through VTK/<set>.pvd as ParaView would."""
+"""damBreak: the particles (a water column a x 2a at spacing a/40 in an open tank with three wall
+layers, read back through VTK/<set>.pvd as ParaView would), then the validation of the run."""
 import re
 import sys
 from pathlib import Path
@@ -22,3 +22,9 @@ assert counts["water"] == 40 * 80, counts
 # two outermost corner points that lie farther than three spacings from the tank.
 assert counts["walls"] == 3 * 326 + 2 * 3 * 160 - 2, counts
 print("damBreak particles:", counts)
+
+# The validation of the run itself: front within 5% after the best constant time shift for
+# 1 <= T <= 3, and the water off the free surface keeps its volume within 1%.
+import subprocess
+script = Path(__file__).resolve().parents[2] / "tutorials" / "damBreak" / "postProcess.py"
+sys.exit(subprocess.call([sys.executable, str(script), str(case), "--check"]))

@@ -3,12 +3,15 @@ column height H = h/(2a) against tau = t sqrt(g/a), from the VTK series, against
 in data/. Writes postProcessing/damBreak/{front,residualHeight}.csv and damBreak.png, and prints the
 front error for 1 <= T <= 3 unshifted and after the best constant time shift (SPH fronts lead these
 data by a nearly constant Delta T of about 0.25, put down to the gate release; see README).
-With --check it exits non-zero if the shifted front error exceeds 5% or the water volume
-(sum of m / rho) changes by more than 1%."""
+With --check it exits non-zero if the shifted front error exceeds 5% or the volume of the water
+off the free surface (sum of m / rho) changes by more than 1%."""
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "utilities" / "postProcessing"))
+import os
+# The sphdem tree: from RunFunctions (also for a copy of the tutorial elsewhere), else two levels up.
+project = Path(os.environ.get("SPHDEM_PROJECT_DIR", Path(__file__).resolve().parents[2]))
+sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import numpy as np
 import sphdemPost
 
@@ -23,7 +26,10 @@ for t, water in sphdemPost.series(case, "water"):
     front.append(x[:, 0].max() / a)
     nearWall = x[:, 0] < 1.5 * dx
     height.append(x[nearWall, 1].max() / (2 * a) if nearWall.any() else 0.0)
-    volume.append(np.sum(water["mass"] / water["rho"]))
+    # Volume of the water from its density: the particles off the free surface (there the kernel
+    # is cut and m/rho overstates the volume a particle stands for).
+    bulk = water["freeSurface"] == 0
+    volume.append(np.sum(water["mass"][bulk] / water["rho"][bulk]) / np.sum(water["mass"][bulk] / 1000.0))
 times, front, height, volume = map(np.array, (times, front, height, volume))
 T, tau = times * np.sqrt(2 * g / a), times * np.sqrt(g / a)
 out = case / "postProcessing" / "damBreak"
@@ -45,11 +51,11 @@ unshifted, shifted = front_error(0.0), front_error(best)
 residual = np.loadtxt(here / "data" / "martinMoyce1952_residualHeight.csv", delimiter=",", comments="#", skiprows=2)
 inRange = residual[:, 0] <= tau.max()
 heightError = np.abs(np.interp(residual[inRange, 0], tau, height) - residual[inRange, 1]) / residual[inRange, 1]
-volumeChange = np.max(np.abs(volume / volume[0] - 1))
+volumeChange = np.max(np.abs(volume - 1))
 print(f"front, 1 <= T <= 3: unshifted max {100 * unshifted.max():.1f}% rms {100 * np.sqrt(np.mean(unshifted ** 2)):.1f}%; "
       f"best shift dT = {best:+.3f}: max {100 * shifted.max():.1f}% rms {100 * np.sqrt(np.mean(shifted ** 2)):.1f}%")
 print(f"residual height, tau <= {tau.max():.2f}: max error {100 * heightError.max():.1f}%, rms {100 * np.sqrt(np.mean(heightError ** 2)):.1f}%")
-print(f"water volume (sum m/rho): largest change {100 * volumeChange:.2f}%")
+print(f"water volume (sum m/rho off the free surface): largest change {100 * volumeChange:.2f}%")
 
 import matplotlib
 matplotlib.use("Agg")

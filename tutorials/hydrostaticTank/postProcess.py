@@ -5,7 +5,10 @@ non-zero when a bound of the validation is broken (pressure L2 error 2% of rho g
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "utilities" / "postProcessing"))
+import os
+# The sphdem tree: from RunFunctions (also for a copy of the tutorial elsewhere), else two levels up.
+project = Path(os.environ.get("SPHDEM_PROJECT_DIR", Path(__file__).resolve().parents[2]))
+sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import numpy as np
 import sphdemPost
 

@@ -27,7 +27,9 @@ IsphSettings<Dim> IsphSettings<Dim>::read(const fs::path& caseDir)
         s.wall = selectNamedOrDefault<WallCondition>(*isph, "wallCondition",
                                                      {{"noSlip", WallCondition::noSlip}, {"slip", WallCondition::slip}},
                                                      "wallCondition", WallCondition::noSlip);
-        isph->warnUnknownKeys({"densityRelaxation", "freeSurfaceThreshold", "wallCondition"});
+        s.shiftingCoefficient = isph->getCheckedOrDefault<double>("shiftingCoefficient", s.shiftingCoefficient,
+                                                                  [](double a) { return a >= 0 && a <= 10; }, "a coefficient in [0, 10] (0: no shifting)");
+        isph->warnUnknownKeys({"densityRelaxation", "freeSurfaceThreshold", "wallCondition", "shiftingCoefficient"});
     }
     const fs::path domainFile = caseDir / "constant" / "domainProperties";
     if (fs::exists(domainFile))

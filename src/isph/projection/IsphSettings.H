@@ -4,7 +4,7 @@
 //   constant/g                     gravity
 //   system/sphSchemes              kernel, smoothingLengthRatio
 //   system/fvSolution  ISPH { densityRelaxation 0.01; freeSurfaceThreshold 0.95;
-//                             wallCondition noSlip; }
+//                             wallCondition noSlip; shiftingCoefficient 2; }
 //   constant/domainProperties      (optional) periodic directions: min, max, periodic (x)
 
 #include "case/CaseSettings.H"
@@ -31,6 +31,9 @@ struct IsphSettings
     // surface (Dirichlet p = 0).
     double freeSurfaceThreshold = 0.95;
     WallCondition wall = WallCondition::noSlip;
+    // Particle shifting (Skillen et al. 2013): dr = -A h |u| dt grad C, tangential at the free
+    // surface; A = shiftingCoefficient, 0 switches it off.
+    double shiftingCoefficient = 2;
     std::optional<Domain<Dim>> periodicDomain;
 
     static IsphSettings read(const std::filesystem::path& caseDir);

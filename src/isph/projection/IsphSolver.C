@@ -166,19 +166,11 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             numberDensity_[i] = n;
             surface[i] = n < settings_.freeSurfaceThreshold * n0_ ? 1.0 : 0.0;
         }
+        pinFloatingClusters(kernel, surface);
         row_.assign(nf, -1);
         long rows = 0;
         for (std::size_t i = 0; i < nf; ++i)
             if (surface[i] == 0) row_[i] = rows++;
-        // A closed or periodic box has no free surface: pin the first particle's pressure (the
-        // pressure is defined up to a constant there).
-        if (rows == long(nf) && rows > 0)
-        {
-            surface[0] = 1;
-            for (std::size_t i = 0; i < nf; ++i) --row_[i];
-            row_[0] = -1;
-            --rows;
-        }
         nSurface_ = nf - std::size_t(rows);
         triplets_.clear();
         rhs_.setZero(rows);
@@ -241,7 +233,10 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     // ---- 4. corrector
     {
         PhaseTimers::Scope s(timers_, tCorrector_);
-        for (std::size_t i = 0; i < nf; ++i) p[i] = row_[i] >= 0 ? pressure_[row_[i]] : 0.0;
+        // Water in these flows does not sustain tension: a negative pressure (a thin tongue of
+        // water leaving a wall, a front tip beside the floor) is cut to zero, or it pulls those
+        // few particles apart (measured: -7500 Pa at a dam-break tip, then blow-up).
+        for (std::size_t i = 0; i < nf; ++i) p[i] = row_[i] >= 0 ? std::max(pressure_[row_[i]], 0.0) : 0.0;
         auto& rho = fluid_.template field<scalar>("rho");
         // Distance of each water particle to the nearest wall surface (through the closest wall
         // particle's normal and distance to the true surface).
@@ -310,9 +305,11 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             maxSpeed = std::max(maxSpeed, uNew.norm());
             rho[i] = rho0 * numberDensity_[i] / n0_;
         }
+        shift_.assign(nf, Vector<Dim>::Zero());
+        if (settings_.shiftingCoefficient > 0) computeShift(kernel, dt);
         for (std::size_t i = 0; i < nf; ++i)
         {
-            x[i] = xOld_[i] + dt * u[i];
+            x[i] = xOld_[i] + dt * u[i] + shift_[i];
             if (settings_.periodicDomain) settings_.periodicDomain->wrap(x[i]);
         }
         maxSpeed_ = maxSpeed;
@@ -340,6 +337,92 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                        << ") has a non-finite velocity or pressure after the step of " << dt << " s";
                     throw FatalError(os.str());
                 }
+    }
+}
+
+template<int Dim>
+template<class Kernel>
+void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scalar>& surface)
+{
+    // Water connected (within the kernel support) to no free-surface particle has its pressure
+    // defined only up to a constant: a closed or periodic box, or a lump of water resting against
+    // a wall whose particles all count as interior. The pressure matrix would be singular there,
+    // so the lowest-density particle of each such cluster gets p = 0.
+    const std::size_t nf = fluid_.size();
+    const Domain<Dim>& domain = cells_.domain();
+    const double R = support_;
+    cluster_.assign(nf, -1);
+    std::vector<std::size_t> stack;
+    int next = 0;
+    for (std::size_t start = 0; start < nf; ++start)
+    {
+        if (surface[start] > 0 || cluster_[start] >= 0) continue;
+        bool touchesSurface = false;
+        std::size_t lowest = start;
+        stack.assign(1, start);
+        cluster_[start] = next;
+        while (!stack.empty())
+        {
+            const std::size_t i = stack.back();
+            stack.pop_back();
+            if (numberDensity_[i] < numberDensity_[lowest]) lowest = i;
+            for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+            {
+                const unsigned j = pairs_.neighbours[q];
+                if (j >= nf) continue;
+                const Vector<Dim> r = domain.anyPeriodic() ? domain.displacement(all_[i], all_[j]) : Vector<Dim>(all_[i] - all_[j]);
+                if (r.norm() >= R || kernel.dWdr(r.norm()) == 0) continue;
+                if (surface[j] > 0) touchesSurface = true;
+                else if (cluster_[j] < 0)
+                {
+                    cluster_[j] = next;
+                    stack.push_back(j);
+                }
+            }
+        }
+        if (!touchesSurface) surface[lowest] = 1;
+        ++next;
+    }
+}
+
+template<int Dim>
+template<class Kernel>
+void IsphSolver<Dim>::computeShift(const Kernel& kernel, double dt)
+{
+    // Skillen et al. (2013): dr_i = -A h |u_i| dt grad C_i, grad C_i = sum_j V (1 + 0.2 (W/W(dx))^4) gradW
+    // over water and walls (walls keep the water from being shifted into them). Where the
+    // support is cut by the free surface only the tangential part is kept, so the surface does
+    // not diffuse outwards; a shift is at most 0.1 dx per step.
+    const std::size_t nf = fluid_.size();
+    const auto& u = fluid_.template field<Vector<Dim>>("U");
+    const auto& surface = fluid_.template field<scalar>("freeSurface");
+    const Domain<Dim>& domain = cells_.domain();
+    const double R = support_, V = volume0_, Wdx = kernel.W(dx_), A = settings_.shiftingCoefficient;
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < long(nf); ++li)
+    {
+        const std::size_t i = std::size_t(li);
+        Vector<Dim> gradC = Vector<Dim>::Zero();
+        bool nearSurface = surface[i] > 0;
+        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+        {
+            const unsigned j = pairs_.neighbours[q];
+            const Vector<Dim> r = domain.anyPeriodic() ? domain.displacement(all_[i], all_[j]) : Vector<Dim>(all_[i] - all_[j]);
+            const double rn = r.norm();
+            if (rn >= R || rn == 0) continue;
+            const double ratio = kernel.W(rn) / Wdx;
+            gradC += V * (1 + 0.2 * ratio * ratio * ratio * ratio) * kernel.dWdr(rn) / rn * r;
+            if (j < nf && surface[j] > 0) nearSurface = true;
+        }
+        Vector<Dim> dr = -A * h_ * u[i].norm() * dt * gradC;
+        if (nearSurface && gradC.norm() > 0)
+        {
+            const Vector<Dim> n = -gradC.normalized();  // out of the water
+            dr -= dr.dot(n) * n;
+        }
+        const double limit = 0.1 * dx_;
+        if (dr.norm() > limit) dr *= limit / dr.norm();
+        shift_[i] = dr;
     }
 }
 

@@ -9,7 +9,7 @@
 //                 hydrostatic state is an exact discrete solution
 //  4. corrector   u = u* - dt grad p / rho0 (kernel-corrected gradient over the water
 //                 neighbours), x = x_old + dt u; within half a spacing of a wall the velocity
-//                 into the wall is removed
+//                 into the wall is removed; optional particle shifting (Skillen et al. 2013)
 // One pair list per step (with a skin) serves every sweep; the pair loops run on the concrete
 // kernel type (no virtual calls).
 
@@ -49,6 +49,8 @@ public:
 
 private:
     template<class Kernel> void stepWith(const Kernel& kernel, double dt);
+    template<class Kernel> void computeShift(const Kernel& kernel, double dt);
+    template<class Kernel> void pinFloatingClusters(const Kernel& kernel, std::vector<scalar>& surface);
     Domain<Dim> searchDomain() const;
 
     ParticleSet<Dim>& fluid_;
@@ -64,9 +66,10 @@ private:
     SolverPerformance lastSolve_;
 
     // Work arrays kept between steps (no allocation once sizes settle).
-    std::vector<Vector<Dim>> all_, uStar_, xOld_;
+    std::vector<Vector<Dim>> all_, uStar_, xOld_, shift_;
     std::vector<double> numberDensity_;
     std::vector<long> row_, nearestWall;
+    std::vector<int> cluster_;
     std::vector<double> wallGap;
     std::vector<Eigen::Triplet<double>> triplets_;
     CellList<Dim> cells_;
