@@ -4,6 +4,6 @@ file(GLOB tutorialRuns RELATIVE ${PROJECT_SOURCE_DIR}/tutorials ${PROJECT_SOURCE
 foreach(run ${tutorialRuns})
     get_filename_component(name ${run} DIRECTORY)
     add_test(NAME tutorial_${name}
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR} ${name} ${DEBIAN_PYTHON})
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/runCase.sh ${PROJECT_SOURCE_DIR} tutorials/${name} ${DEBIAN_PYTHON})
     set_tests_properties(tutorial_${name} PROPERTIES LABELS tutorials)
 endforeach()

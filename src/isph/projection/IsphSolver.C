@@ -30,6 +30,29 @@ double latticeNumberDensity(const Kernel& kernel, double dx, double support)
     }
     return n;
 }
+// Morris' Laplacian sum 2V (f_i - f_j) r.gradW/(r^2 + eta^2) applied to |x|^2 on an undisturbed
+// lattice, divided into the exact 2 Dim: the factor that makes the operator exact there (at
+// h = 1.3 dx it is about 4% too weak otherwise; measured as a 4.5% fast Poiseuille flow).
+template<int Dim, class Kernel>
+double laplacianNormalisation(const Kernel& kernel, double dx, double support, double eta2)
+{
+    const int m = int(std::ceil(support / dx)) + 1;
+    const double V = std::pow(dx, Dim);
+    std::array<int, Dim> c;
+    c.fill(-m);
+    double sum = 0;
+    while (true)
+    {
+        Vector<Dim> r;
+        for (int k = 0; k < Dim; ++k) r[k] = c[k] * dx;
+        const double rn = r.norm();
+        if (rn > 0 && rn < support) sum -= 2 * V * kernel.dWdr(rn) * rn * rn * rn / (rn * rn + eta2);
+        int k = 0;
+        while (k < Dim && ++c[k] > m) c[k++] = -m;
+        if (k == Dim) break;
+    }
+    return 2.0 * Dim / sum;
+}
 }  // namespace
 
 template<int Dim>
@@ -53,6 +76,9 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     h_ = settings.kernel.smoothingLengthRatio * dx_;
     support_ = supportRatio(settings.kernel.kernel) * h_;
     n0_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) { return latticeNumberDensity<Dim>(k, dx_, support_); });
+    laplacianScale_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) {
+        return laplacianNormalisation<Dim>(k, dx_, support_, 0.01 * h_ * h_);
+    });
 }
 
 template<int Dim>
@@ -128,7 +154,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 const Vector<Dim> r = disp(x[i], all_[j]);
                 const double rn = r.norm();
                 if (rn >= R || rn == 0) continue;
-                const double F = kernel.dWdr(rn) * rn / (rn * rn + eta2);
+                const double F = laplacianScale_ * kernel.dWdr(rn) * rn / (rn * rn + eta2);
                 Vector<Dim> du;
                 if (j < nf) du = u[i] - u[j];
                 else
@@ -189,7 +215,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 if (rn >= R || rn == 0) continue;
                 const double dW = kernel.dWdr(rn);
                 const Vector<Dim> gradW = dW / rn * r;
-                const double A = 2 * V * dW * rn / (rn * rn + eta2);  // < 0
+                const double A = laplacianScale_ * 2 * V * dW * rn / (rn * rn + eta2);  // < 0
                 if (j < nf)
                 {
                     divergence += V * (uStar_[j] - uStar_[i]).dot(gradW);
@@ -236,7 +262,18 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         // Water in these flows does not sustain tension: a negative pressure (a thin tongue of
         // water leaving a wall, a front tip beside the floor) is cut to zero, or it pulls those
         // few particles apart (measured: -7500 Pa at a dam-break tip, then blow-up).
-        for (std::size_t i = 0; i < nf; ++i) p[i] = row_[i] >= 0 ? std::max(pressure_[row_[i]], 0.0) : 0.0;
+        for (std::size_t i = 0; i < nf; ++i) p[i] = row_[i] >= 0 ? pressure_[row_[i]] : 0.0;
+        // A pinned cluster (no free surface) has a free pressure level: lift it so that its
+        // lowest pressure is zero, so that the cut below does not change its gradients.
+        if (!pinned_.empty())
+        {
+            std::vector<double> lowest(pinned_.size(), 0.0);
+            for (std::size_t i = 0; i < nf; ++i)
+                if (cluster_[i] >= 0 && pinned_[std::size_t(cluster_[i])]) lowest[std::size_t(cluster_[i])] = std::min(lowest[std::size_t(cluster_[i])], p[i]);
+            for (std::size_t i = 0; i < nf; ++i)
+                if (cluster_[i] >= 0 && pinned_[std::size_t(cluster_[i])]) p[i] -= lowest[std::size_t(cluster_[i])];
+        }
+        for (std::size_t i = 0; i < nf; ++i) p[i] = std::max(p[i], 0.0);
         auto& rho = fluid_.template field<scalar>("rho");
         // Distance of each water particle to the nearest wall surface (through the closest wall
         // particle's normal and distance to the true surface).
@@ -352,6 +389,7 @@ void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scal
     const Domain<Dim>& domain = cells_.domain();
     const double R = support_;
     cluster_.assign(nf, -1);
+    pinned_.clear();
     std::vector<std::size_t> stack;
     int next = 0;
     for (std::size_t start = 0; start < nf; ++start)
@@ -381,6 +419,7 @@ void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scal
             }
         }
         if (!touchesSurface) surface[lowest] = 1;
+        pinned_.push_back(!touchesSurface);
         ++next;
     }
 }

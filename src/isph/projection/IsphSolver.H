@@ -60,7 +60,7 @@ private:
     PhaseTimers& timers_;
     std::size_t tNeighbours_, tPredictor_, tAssembly_, tSolve_, tCorrector_;
 
-    double dx_ = 0, h_ = 0, support_ = 0, n0_ = 0, volume0_ = 0;
+    double dx_ = 0, h_ = 0, support_ = 0, n0_ = 0, volume0_ = 0, laplacianScale_ = 1;
     double maxSpeed_ = 0, maxAcceleration_ = 0, waveSpeed_ = 0;
     std::size_t nSurface_ = 0;
     SolverPerformance lastSolve_;
@@ -69,7 +69,8 @@ private:
     std::vector<Vector<Dim>> all_, uStar_, xOld_, shift_;
     std::vector<double> numberDensity_;
     std::vector<long> row_, nearestWall;
-    std::vector<int> cluster_;
+    std::vector<int> cluster_;    // water cluster of each particle (-1: free surface)
+    std::vector<char> pinned_;     // per cluster: touches no free surface, one particle pinned
     std::vector<double> wallGap;
     std::vector<Eigen::Triplet<double>> triplets_;
     CellList<Dim> cells_;
