@@ -10,6 +10,8 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
+# Debian's hypre is built with MPI; sphdem runs it on MPI_COMM_SELF (one process, no mpirun).
+find_package(MPI REQUIRED COMPONENTS C)
 
 find_program(DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT DEBIAN_PYTHON)

@@ -1,10 +1,15 @@
 sphdem_library(isph
     SOURCES
         pressureSolvers/PressureSolver.C
+        pressureSolvers/HypreAmgSolver.C
         projection/IsphSettings.C
         projection/IsphSolver.C
     DEPENDS
         particles
         ${CHOLMOD_LIBRARY}
+        ${HYPRE_LIBRARY}
+        MPI::MPI_C
 )
-target_include_directories(isph PUBLIC ${CHOLMOD_INCLUDE_DIR})
+target_include_directories(isph PUBLIC ${CHOLMOD_INCLUDE_DIR} PRIVATE ${HYPRE_INCLUDE_DIR})
+# MPI's C interface only (its C++ bindings are deprecated and not linked).
+target_compile_definitions(isph PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)

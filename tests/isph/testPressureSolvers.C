@@ -2,6 +2,7 @@
 // (a 2D five-point Laplacian with Dirichlet rows removed): each recovers a known solution to its
 // tolerance, and bad solver dictionaries are refused with the valid names.
 
+#include "pressureSolvers/HypreAmgSolver.H"
 #include "pressureSolvers/PressureSolver.H"
 #include "testHelpers.H"
 
@@ -50,7 +51,8 @@ TEST(PressureSolvers, everySolverRecoversTheSolution)
     const VectorX b = A * exact;
     for (const char* entries : {"solver PCG; preconditioner DIC; tolerance 1e-10;", "solver PCG; preconditioner diagonal; tolerance 1e-10;",
                                 "solver PCG; preconditioner none; tolerance 1e-10;", "solver PBiCGStab; preconditioner DILU; tolerance 1e-10;",
-                                "solver PBiCGStab; preconditioner diagonal; tolerance 1e-10;", "solver CHOLMOD;"})
+                                "solver PBiCGStab; preconditioner diagonal; tolerance 1e-10;", "solver CHOLMOD;",
+                                "solver PCG; preconditioner BoomerAMG; tolerance 1e-10;"})
     {
         VectorX x = VectorX::Zero(b.size());
         const SolverPerformance p = solver(entries)->solve(A, b, x);
@@ -92,9 +94,42 @@ TEST(PressureSolvers, badDictionariesAreRefused)
     std::string e = errorOf([] { solver("solver GAMG;"); });
     EXPECT_NE(e.find("Unknown pressure solver type 'GAMG'. Valid pressure solver types are: (PCG PBiCGStab CHOLMOD)"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; preconditioner DILU;"); });
-    EXPECT_NE(e.find("Unknown preconditioner type 'DILU'. Valid preconditioner types are: (diagonal DIC none)"), std::string::npos) << e;
+    EXPECT_NE(e.find("Unknown preconditioner type 'DILU'. Valid preconditioner types are: (diagonal DIC BoomerAMG none)"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; tolerance 2;"); });
     EXPECT_NE(e.find("entry 'solvers.p.tolerance': expected a tolerance in (0, 1), found 2"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; onFailure ignore;"); });
     EXPECT_NE(e.find("Unknown onFailure type 'ignore'. Valid onFailure types are: (stop continue)"), std::string::npos) << e;
+}
+
+TEST(PressureSolvers, boomerAmgKeepsItsHierarchyAcrossSteps)
+{
+    // Matrices that change a little from step to step (as particles move) reuse one hierarchy;
+    // a change of size rebuilds it.
+    const Dictionary d = Dictionary::parse("solvers { p { solver PCG; preconditioner BoomerAMG; tolerance 1e-8; rebuildFactor 2; } }", "fvSolution");
+    auto base = PressureSolver::New(d, "p");
+    auto* amg = dynamic_cast<HypreAmgSolver*>(base.get());
+    ASSERT_NE(amg, nullptr);
+    SparseMatrix A = laplacian(80);
+    const VectorX b = VectorX::Ones(A.rows());
+    long first = 0;
+    for (int step = 0; step < 5; ++step)
+    {
+        for (long k = 0; k < A.nonZeros(); ++k)
+            if (A.valuePtr()[k] > 0) A.valuePtr()[k] *= 1.002;  // a slightly stiffer diagonal each step
+        VectorX x = VectorX::Zero(b.size());
+        const SolverPerformance p = base->solve(A, b, x);
+        ASSERT_TRUE(p.converged) << "step " << step;
+        if (step == 0) first = p.iterations;
+        // Multigrid: a handful of iterations (PCG with a diagonal needs ~200 here); a kept
+        // hierarchy may need up to rebuildFactor times more before it is rebuilt (measured
+        // 7, 10, 13, 14, then a rebuild).
+        EXPECT_LT(p.iterations, 2 * first + first + 2) << "step " << step;
+    }
+    // Kept for most steps (five solves, at most two setups), rebuilt when the size changes.
+    EXPECT_LE(amg->setups(), 2);
+    const long before = amg->setups();
+    const SparseMatrix smaller = laplacian(40);
+    VectorX x = VectorX::Zero(smaller.rows());
+    EXPECT_TRUE(base->solve(smaller, VectorX::Ones(smaller.rows()), x).converged);
+    EXPECT_EQ(amg->setups(), before + 1);
 }

@@ -1,4 +1,5 @@
 #include "PressureSolver.H"
+#include "HypreAmgSolver.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
@@ -117,8 +118,9 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& fvSolution
     };
     if (solver == "PCG")
     {
-        const std::string pre = preconditioner({"diagonal", "DIC", "none"}, "diagonal");
+        const std::string pre = preconditioner({"diagonal", "DIC", "BoomerAMG", "none"}, "diagonal");
         using Matrix = SparseMatrix;
+        if (pre == "BoomerAMG") return std::make_unique<HypreAmgSolver>(d);
         if (pre == "DIC")
             return std::make_unique<IterativeSolver<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
                                                                             Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>>>(d, "PCG(DIC)");
