@@ -1,6 +1,7 @@
 // Kernel normalisation, derivative consistency and lattice moments for every kernel in 2D and 3D.
 
 #include "kernels/Kernels.H"
+#include "kernels/LatticeSums.H"
 #include "dictionary/Dictionary.H"
 #include "error/FatalError.H"
 
@@ -46,27 +47,18 @@ void checkLatticeMoments()
 {
     const double dx = 0.01, h = 3 * dx / Kernel::supportRatio, V = std::pow(dx, Dim);
     const Kernel k(h);
-    const int m = 4;
     double sumW = 0;
     Vector<Dim> sumGrad = Vector<Dim>::Zero();
     Tensor<Dim> moment = Tensor<Dim>::Zero();
     const Vector<Dim> xi = Vector<Dim>::Constant(0.3 * dx);  // off-lattice, to break symmetry
-    std::array<int, Dim> c;
-    c.fill(-m);
-    while (true)
-    {
-        Vector<Dim> xj;
-        for (int d = 0; d < Dim; ++d) xj[d] = c[d] * dx;
+    forEachLatticeOffset<Dim>(dx, 3 * dx, [&](const Vector<Dim>& xj) {
         const Vector<Dim> rij = xi - xj;
         const double r = rij.norm();
         sumW += V * k.W(r);
         const Vector<Dim> g = gradW(k, rij, r);
         sumGrad += V * g;
         moment += V * (xj - xi) * g.transpose();
-        int d = 0;
-        while (d < Dim && ++c[d] > m) c[d++] = -m;
-        if (d == Dim) break;
-    }
+    });
     // At this resolution lattice sums differ from the integrals by about 1%; 3% is the
     // discretisation level SPH accepts, while a wrong kernel or gradient is off by far more.
     EXPECT_NEAR(sumW, 1.0, 0.03) << Kernel::typeName;

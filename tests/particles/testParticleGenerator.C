@@ -4,6 +4,7 @@
 
 #include "generation/ParticleGenerator.H"
 #include "kernels/Kernels.H"
+#include "kernels/LatticeSums.H"
 #include "neighbours/PairList.H"
 #include "testHelpers.H"
 
@@ -55,18 +56,7 @@ std::vector<double> relativeShepard(const ParticleSet<Dim>& fluid, const Particl
     buildPairList(fluid.position(), all, cells, radius, false, pairs);
     // The bulk value: the same sum over an unbounded lattice.
     double bulk = 0;
-    const int m = 3;
-    std::array<int, Dim> c;
-    c.fill(-m);
-    while (true)
-    {
-        Vector<Dim> r;
-        for (int k = 0; k < Dim; ++k) r[k] = c[k] * dx;
-        bulk += std::pow(dx, Dim) * kernel.W(r.norm());
-        int k = 0;
-        while (k < Dim && ++c[k] > m) c[k++] = -m;
-        if (k == Dim) break;
-    }
+    forEachLatticeOffset<Dim>(dx, radius, [&](const Vector<Dim>& r) { bulk += std::pow(dx, Dim) * kernel.W(r.norm()); });
     std::vector<double> ratio(fluid.size());
     for (std::size_t i = 0; i < fluid.size(); ++i)
     {

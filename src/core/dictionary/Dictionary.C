@@ -53,6 +53,17 @@ Dictionary Dictionary::parse(const std::string& text, const std::string& fileNam
     return DictionaryParser().parseText(text, fileName);
 }
 
+Dictionary Dictionary::withHeader(const std::string& object)
+{
+    Dictionary d;
+    Dictionary& header = d.addDict("FoamFile");
+    header.set("version", 2.0);
+    header.set("format", std::string("ascii"));
+    header.set("class", std::string("dictionary"));
+    header.set("object", object);
+    return d;
+}
+
 std::string Dictionary::scopedName() const
 {
     if (!parent_) return "";

@@ -25,6 +25,8 @@ public:
     // Reads a file with OpenFOAM semantics: #include, $variables and #remove are resolved.
     static Dictionary read(const std::filesystem::path& file);
     static Dictionary parse(const std::string& text, const std::string& fileName);
+    // An empty ascii dictionary file with its FoamFile header (class dictionary, object name).
+    static Dictionary withHeader(const std::string& object);
 
     // ---- identity ----
     const std::string& name() const { return name_; }

@@ -65,12 +65,7 @@ Time::Time(const fs::path& caseDir)
 
 void Time::writeState(const fs::path& timeDir) const
 {
-    Dictionary d;
-    Dictionary& header = d.addDict("FoamFile");
-    header.set("version", 2.0);
-    header.set("format", std::string("ascii"));
-    header.set("class", std::string("dictionary"));
-    header.set("object", std::string("time"));
+    Dictionary d = Dictionary::withHeader("time");
     d.set("value", value_);
     d.set("name", timeName());
     d.set("index", label(timeIndex_));

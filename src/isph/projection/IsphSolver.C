@@ -1,5 +1,6 @@
 #include "IsphSolver.H"
 #include "error/FatalError.H"
+#include "kernels/LatticeSums.H"
 
 #include <Eigen/LU>
 
@@ -15,19 +16,8 @@ namespace
 template<int Dim, class Kernel>
 double latticeNumberDensity(const Kernel& kernel, double dx, double support)
 {
-    const int m = int(std::ceil(support / dx)) + 1;
-    std::array<int, Dim> c;
-    c.fill(-m);
     double n = 0;
-    while (true)
-    {
-        Vector<Dim> r;
-        for (int k = 0; k < Dim; ++k) r[k] = c[k] * dx;
-        n += kernel.W(r.norm());
-        int k = 0;
-        while (k < Dim && ++c[k] > m) c[k++] = -m;
-        if (k == Dim) break;
-    }
+    forEachLatticeOffset<Dim>(dx, support, [&](const Vector<Dim>& r) { n += kernel.W(r.norm()); });
     return n;
 }
 // Morris' Laplacian sum 2V (f_i - f_j) r.gradW/(r^2 + eta^2) applied to |x|^2 on an undisturbed
@@ -36,21 +26,12 @@ double latticeNumberDensity(const Kernel& kernel, double dx, double support)
 template<int Dim, class Kernel>
 double laplacianNormalisation(const Kernel& kernel, double dx, double support, double eta2)
 {
-    const int m = int(std::ceil(support / dx)) + 1;
     const double V = std::pow(dx, Dim);
-    std::array<int, Dim> c;
-    c.fill(-m);
     double sum = 0;
-    while (true)
-    {
-        Vector<Dim> r;
-        for (int k = 0; k < Dim; ++k) r[k] = c[k] * dx;
+    forEachLatticeOffset<Dim>(dx, support, [&](const Vector<Dim>& r) {
         const double rn = r.norm();
         if (rn > 0 && rn < support) sum -= 2 * V * kernel.dWdr(rn) * rn * rn * rn / (rn * rn + eta2);
-        int k = 0;
-        while (k < Dim && ++c[k] > m) c[k++] = -m;
-        if (k == Dim) break;
-    }
+    });
     return 2.0 * Dim / sum;
 }
 }  // namespace

@@ -163,12 +163,7 @@ void writeParticleSet(const ParticleSet<Dim>& set, const fs::path& setDir, const
                       StreamFormat format)
 {
     fs::create_directories(setDir);
-    Dictionary props;
-    Dictionary& header = props.addDict("FoamFile");
-    header.set("version", 2.0);
-    header.set("format", std::string("ascii"));
-    header.set("class", std::string("dictionary"));
-    header.set("object", std::string("setProperties"));
+    Dictionary props = Dictionary::withHeader("setProperties");
     props.set("kind", std::string(kindName(set.kind())));
     props.set("dimension", label(Dim));
     props.set("size", label(set.size()));
