@@ -162,18 +162,23 @@ SolverPerformance HypreAmgSolver::solve(const SparseMatrix& A, const VectorX& b,
         }
         return long(iterations);
     };
+    const auto residualNow = [&] {
+        HYPRE_IJVectorGetValues(h.solution, HYPRE_Int(n), rowIds.data(), x.data());
+        return bNorm > 0 ? (b - A * x).norm() / bNorm : 0;
+    };
     const bool fresh = !h.amg || h.rows != n;
     p.iterations = runPcg(fresh);
+    p.finalResidual = residualNow();
     if (fresh) iterationsAfterSetup_ = std::max(p.iterations, 1L);
-    else if (double(p.iterations) > rebuildFactor_ * double(iterationsAfterSetup_) || p.iterations >= maxIter_)
+    else if (double(p.iterations) > rebuildFactor_ * double(iterationsAfterSetup_) || !(p.finalResidual <= target * (1 + 1e-6)))
     {
-        // The kept hierarchy no longer fits the matrix: rebuild and solve again from here.
-        HYPRE_IJVectorGetValues(h.solution, HYPRE_Int(n), rowIds.data(), x.data());
-        p.iterations += runPcg(true);
-        iterationsAfterSetup_ = std::max(p.iterations, 1L);
+        // The kept hierarchy no longer fits the matrix (too many iterations, or PCG broke down
+        // with it: measured once on a 200-row dam break): rebuild and go on from here.
+        const long more = runPcg(true);
+        p.iterations += more;
+        iterationsAfterSetup_ = std::max(more, 1L);
+        p.finalResidual = residualNow();
     }
-    HYPRE_IJVectorGetValues(h.solution, HYPRE_Int(n), rowIds.data(), x.data());
-    p.finalResidual = bNorm > 0 ? (b - A * x).norm() / bNorm : 0;
     p.converged = x.allFinite() && p.finalResidual <= target * (1 + 1e-6);
     return p;
 }

@@ -7,6 +7,7 @@ project=$(cd "$(dirname "$0")/../../.." && pwd)
 export SPHDEM_PROJECT_DIR=$project
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+cp "$project/tutorials/RunFunctions" "$work/"
 echo "| alpha | pressure L2 error (% of rho g H) | surface drift (dx) | max speed (% of sqrt(gH)) | bulk volume change (%) | steps | wall time (s) |"
 echo "|---|---|---|---|---|---|---|"
 for alpha in 0 0.001 0.01 0.1 1; do

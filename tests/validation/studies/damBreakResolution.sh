@@ -7,6 +7,7 @@ project=$(cd "$(dirname "$0")/../../.." && pwd)
 export SPHDEM_PROJECT_DIR=$project
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+cp "$project/tutorials/RunFunctions" "$work/"
 a=0.05715
 echo "| spacing | water particles | solver | steps | front error, unshifted max / rms (%) | best shift dT | shifted max / rms (%) | wall time (s) | pressure solve (s) |"
 echo "|---|---|---|---|---|---|---|---|---|"

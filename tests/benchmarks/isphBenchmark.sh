@@ -1,0 +1,89 @@
+#!/bin/bash
+# ISPH figures (printed, never asserted):
+#  1. steps per second and the per-phase split of the 2D dam break at ~20k and ~100k particles,
+#     on 1 and 2 threads (about 30 steps from the start);
+#  2. iterations and time per solve of each pressure solver on the pressure matrix of a still
+#     water block at ~20k, ~100k and ~1M rows in 2D and 3D (3 steps each; CHOLMOD only up to ~100k).
+# Usage: tests/benchmarks/isphBenchmark.sh [quick]   (quick: skip the 1M-row cases)
+set -eu
+project=$(cd "$(dirname "$0")/../.." && pwd)
+bin=$project/platforms/bin
+export SPHDEM_PROJECT_DIR=$project
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp "$project/tutorials/RunFunctions" "$work/"
+
+echo "## Dam break, 2D"
+echo "| particles | threads | steps | steps/s | neighbours | predictor | assembly | solve | corrector | output |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+for n in 100 224; do
+    c="$work/damBreak$n"
+    cp -r "$project/tutorials/damBreak" "$c"
+    ( cd "$c"
+      "$bin/sphdemDictionary" system/createParticlesDict -entry spacing -set "$(awk -v n=$n 'BEGIN{printf "%.8g", 0.05715 / n}')"
+      "$bin/sphdemDictionary" system/controlDict -entry endTime -set "$(awk -v n=$n 'BEGIN{printf "%.3g", 0.2 / n}')"
+      "$bin/sphdemDictionary" system/controlDict -entry writeInterval -set 1
+      rm -rf 0 VTK; "$bin/createParticles" > log.createParticles
+      for threads in 1 2; do
+          rm -rf VTK [1-9]* 0.*
+          OMP_NUM_THREADS=$threads "$bin/isphDem" > log.$threads 2>&1
+          steps=$(grep -c '^Time' log.$threads)
+          total=$(grep -E '^    total ' log.$threads | awk '{print $2}')
+          share() { grep -E "^    $1" log.$threads | awk '{print $(NF-1)}'; }
+          echo "| $(grep '^Set water' log.createParticles | awk '{print $3}') | $threads | $steps | $(awk -v s=$steps -v t=$total 'BEGIN{printf "%.1f", s / t}') | $(share 'neighbour search') | $(share predictor) | $(share 'pressure assembly') | $(share 'pressure solve') | $(share corrector) | $(share output) |"
+      done )
+done
+
+echo
+echo "## Pressure solvers (still water block, 3 steps, 2 threads; time per solve)"
+echo "| dimension | rows | solver | iterations | seconds per solve |"
+echo "|---|---|---|---|---|"
+sizes2="20000 100000 1000000"; sizes3="20000 100000 1000000"
+[ "${1:-}" = quick ] && { sizes2="20000 100000"; sizes3="20000 100000"; }
+for dim in 2 3; do
+    sizes=$sizes2; [ $dim = 3 ] && sizes=$sizes3
+    for rows in $sizes; do
+        c="$work/block${dim}_$rows"
+        mkdir -p "$c/system" "$c/constant"
+        cp "$project/tutorials/hydrostaticTank/system/"{controlDict,fvSolution,sphSchemes} "$c/system/"
+        cp "$project/tutorials/hydrostaticTank/constant/"{g,transportProperties} "$c/constant/"
+        if [ $dim = 2 ]; then
+            side=$(awk -v r=$rows 'BEGIN{printf "%d", sqrt(r)}'); lo="(0 0)"; hi="(1 1)"; top="(1 1.5)"
+        else
+            side=$(awk -v r=$rows 'BEGIN{printf "%d", r^(1/3)}'); lo="(0 0 0)"; hi="(1 1 1)"; top="(1 1.5 1)"
+            sed -i 's/value .*/value (0 -9.81 0);/' "$c/constant/g"
+        fi
+        cat > "$c/system/createParticlesDict" <<DICT
+FoamFile { version 2.0; format ascii; class dictionary; object createParticlesDict; }
+dimension $dim;
+spacing $(awk -v s=$side 'BEGIN{printf "%.8g", 1 / s}');
+regions
+{
+    water { kind fluid; density 1000; geometry { type box; min $lo; max $hi; } hydrostatic { freeSurface 1; } }
+    walls { kind wall; open (yMax); geometry { type box; min $lo; max $top; } }
+}
+DICT
+        ( cd "$c"
+          "$bin/createParticles" > log.createParticles 2>&1
+          dt=$(awk -v s=$side 'BEGIN{printf "%.3g", 0.1 * 1.3 / s / 3.2}')
+          "$bin/sphdemDictionary" system/controlDict -entry deltaT -set "$dt"
+          "$bin/sphdemDictionary" system/controlDict -entry endTime -set "$(awk -v d=$dt 'BEGIN{printf "%.6g", 3 * d}')"
+          "$bin/sphdemDictionary" system/controlDict -entry adjustTimeStep -set no
+          "$bin/sphdemDictionary" system/controlDict -entry writeInterval -set 1000
+          for s in "PCG DIC" "PCG diagonal" "PCG BoomerAMG" "PBiCGStab DILU" "CHOLMOD none"; do
+              set -- $s
+              [ "$1" = CHOLMOD ] && [ "$rows" -gt 200000 ] && continue
+              "$bin/sphdemDictionary" system/fvSolution -entry solvers/p/solver -set "$1"
+              if [ "$1" = CHOLMOD ]; then "$bin/sphdemDictionary" system/fvSolution -entry solvers/p/preconditioner -remove 2>/dev/null || true
+              else "$bin/sphdemDictionary" system/fvSolution -entry solvers/p/preconditioner -set "$2"; fi
+              rm -rf VTK [1-9]* 0.*
+              if OMP_NUM_THREADS=2 timeout 900 "$bin/isphDem" > log.solve 2>&1; then
+                  its=$(grep 'No Iterations' log.solve | awk '{s += $NF} END {printf "%.0f", s / NR}')
+                  per=$(grep -E '^    pressure solve' log.solve | awk '{printf "%.3f", $3 / $NF}')
+                  echo "| ${dim}D | $(grep 'Stabilized ISPH' log.solve | awk '{print $3}') | $1($2) | $its | $per |"
+              else
+                  echo "| ${dim}D | $rows | $1($2) | failed or > 900 s | |"
+              fi
+          done )
+    done
+done
