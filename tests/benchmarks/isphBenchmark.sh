@@ -4,7 +4,8 @@
 #     on 1 and 2 threads (about 30 steps from the start);
 #  2. iterations and time per solve of each pressure solver on the pressure matrix of a still
 #     water block at ~20k, ~100k and ~1M rows in 2D and 3D (3 steps each; CHOLMOD only up to ~100k).
-# Usage: tests/benchmarks/isphBenchmark.sh [quick]   (quick: skip the 1M-row cases)
+# Usage: tests/benchmarks/isphBenchmark.sh [quick|large]
+#   quick: skip the 1M-row cases; large: only the 1M-row solver cases
 set -eu
 project=$(cd "$(dirname "$0")/../.." && pwd)
 bin=$project/platforms/bin
@@ -13,6 +14,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp "$project/tutorials/RunFunctions" "$work/"
 
+if [ "${1:-}" != large ]; then
 echo "## Dam break, 2D"
 echo "| particles | threads | steps | steps/s | neighbours | predictor | assembly | solve | corrector | output |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
@@ -33,13 +35,15 @@ for n in 100 224; do
           echo "| $(grep '^Set water' log.createParticles | awk '{print $3}') | $threads | $steps | $(awk -v s=$steps -v t=$total 'BEGIN{printf "%.1f", s / t}') | $(share 'neighbour search') | $(share predictor) | $(share 'pressure assembly') | $(share 'pressure solve') | $(share corrector) | $(share output) |"
       done )
 done
-
 echo
+fi
+
 echo "## Pressure solvers (still water block, 3 steps, 2 threads; time per solve)"
 echo "| dimension | rows | solver | iterations | seconds per solve |"
 echo "|---|---|---|---|---|"
 sizes2="20000 100000 1000000"; sizes3="20000 100000 1000000"
 [ "${1:-}" = quick ] && { sizes2="20000 100000"; sizes3="20000 100000"; }
+[ "${1:-}" = large ] && { sizes2="1000000"; sizes3="1000000"; }
 for dim in 2 3; do
     sizes=$sizes2; [ $dim = 3 ] && sizes=$sizes3
     for rows in $sizes; do

@@ -52,7 +52,7 @@ TEST(PressureSolvers, everySolverRecoversTheSolution)
     for (const char* entries : {"solver PCG; preconditioner DIC; tolerance 1e-10;", "solver PCG; preconditioner diagonal; tolerance 1e-10;",
                                 "solver PCG; preconditioner none; tolerance 1e-10;", "solver PBiCGStab; preconditioner DILU; tolerance 1e-10;",
                                 "solver PBiCGStab; preconditioner diagonal; tolerance 1e-10;", "solver CHOLMOD;",
-                                "solver PCG; preconditioner BoomerAMG; tolerance 1e-10;"})
+                                "solver PCG; preconditioner BoomerAMG; tolerance 1e-10;", "solver PCG; tolerance 1e-10;"})
     {
         VectorX x = VectorX::Zero(b.size());
         const SolverPerformance p = solver(entries)->solve(A, b, x);
@@ -94,7 +94,7 @@ TEST(PressureSolvers, badDictionariesAreRefused)
     std::string e = errorOf([] { solver("solver GAMG;"); });
     EXPECT_NE(e.find("Unknown pressure solver type 'GAMG'. Valid pressure solver types are: (PCG PBiCGStab CHOLMOD)"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; preconditioner DILU;"); });
-    EXPECT_NE(e.find("Unknown preconditioner type 'DILU'. Valid preconditioner types are: (diagonal DIC BoomerAMG none)"), std::string::npos) << e;
+    EXPECT_NE(e.find("Unknown preconditioner type 'DILU'. Valid preconditioner types are: (auto diagonal DIC BoomerAMG none)"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; tolerance 2;"); });
     EXPECT_NE(e.find("entry 'solvers.p.tolerance': expected a tolerance in (0, 1), found 2"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; onFailure ignore;"); });

@@ -101,6 +101,39 @@ private:
 };
 
 
+// PCG with the preconditioner that measured fastest for the size of the system
+// (tests/benchmarks/isphBenchmark.sh, 2 threads, time per solve):
+//   2D  20k rows: BoomerAMG 0.033 s, diagonal 0.066 s, DIC 0.120 s; 100k: 0.20 / 0.90 / 1.68 s;
+//       3200 rows (dam break): BoomerAMG 13.3 s against DIC 19.8 s over the run
+//   3D  20k rows: diagonal 0.050 s, BoomerAMG 0.126 s; 100k: diagonal 0.99 s, BoomerAMG 1.21 s
+// so BoomerAMG from 2000 rows in 2D and, where diagonal-CG iterations keep growing as N^(1/3)
+// while multigrid stays at ~10, from 200k rows in 3D; a diagonal preconditioner below.
+// The dimension shows in the nonzeros per row (about 20 in 2D, 75 in 3D).
+class AutoSolver : public PressureSolver
+{
+public:
+    explicit AutoSolver(const Dictionary& d) : dict_(d) { readControls(d); }
+    SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) override
+    {
+        const double perRow = A.rows() > 0 ? double(A.nonZeros()) / double(A.rows()) : 0;
+        const bool threeD = perRow > 40;
+        const bool multigrid = A.rows() >= (threeD ? 200000 : 2000);
+        std::unique_ptr<PressureSolver>& s = multigrid ? amg_ : diagonal_;
+        if (!s)
+        {
+            if (multigrid) s = std::make_unique<HypreAmgSolver>(dict_);
+            else
+                s = std::make_unique<IterativeSolver<Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
+                                                                              Eigen::DiagonalPreconditioner<double>>>>(dict_, "PCG");
+        }
+        return s->solve(A, b, x);
+    }
+
+private:
+    Dictionary dict_;
+    std::unique_ptr<PressureSolver> diagonal_, amg_;
+};
+
 }  // namespace
 
 std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& fvSolution, const std::string& field)
@@ -118,8 +151,9 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& fvSolution
     };
     if (solver == "PCG")
     {
-        const std::string pre = preconditioner({"diagonal", "DIC", "BoomerAMG", "none"}, "diagonal");
+        const std::string pre = preconditioner({"auto", "diagonal", "DIC", "BoomerAMG", "none"}, "auto");
         using Matrix = SparseMatrix;
+        if (pre == "auto") return std::make_unique<AutoSolver>(d);
         if (pre == "BoomerAMG") return std::make_unique<HypreAmgSolver>(d);
         if (pre == "DIC")
             return std::make_unique<IterativeSolver<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
