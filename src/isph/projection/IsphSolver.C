@@ -258,8 +258,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         auto& rho = fluid_.template field<scalar>("rho");
         // Distance of each water particle to the nearest wall surface (through the closest wall
         // particle's normal and distance to the true surface).
-        nearestWall.assign(nf, -1);
-        wallGap.assign(nf, std::numeric_limits<double>::max());
+        nearestWall_.assign(nf, -1);
+        wallGap_.assign(nf, std::numeric_limits<double>::max());
         if (nw > 0)
 #pragma omp parallel for schedule(static)
             for (long li = 0; li < long(nf); ++li)
@@ -274,8 +274,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                     if (r.squaredNorm() < closest)
                     {
                         closest = r.squaredNorm();
-                        nearestWall[i] = long(j - nf);
-                        wallGap[i] = r.dot(wallNormal[j - nf]) - wallDistance[j - nf];
+                        nearestWall_[i] = long(j - nf);
+                        wallGap_[i] = r.dot(wallNormal[j - nf]) - wallDistance[j - nf];
                     }
                 }
             }
@@ -312,11 +312,11 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             // Kinematic no-penetration: within half a spacing of a wall surface, water does not
             // move further into it. The pressure condition cannot act on free-surface particles
             // (a thin front running along a floor), which otherwise cross the wall.
-            if (nearestWall[i] >= 0)
+            if (nearestWall_[i] >= 0)
             {
-                const Vector<Dim>& n = wallNormal[std::size_t(nearestWall[i])];
+                const Vector<Dim>& n = wallNormal[std::size_t(nearestWall_[i])];
                 const double un = uNew.dot(n);
-                if (un < 0 && wallGap[i] < 0.5 * dx_) uNew -= un * n;
+                if (un < 0 && wallGap_[i] < 0.5 * dx_) uNew -= un * n;
             }
             maxAcceleration = std::max(maxAcceleration, ((uNew - u[i]) / dt).norm());
             u[i] = uNew;

@@ -68,10 +68,10 @@ private:
     // Work arrays kept between steps (no allocation once sizes settle).
     std::vector<Vector<Dim>> all_, uStar_, xOld_, shift_;
     std::vector<double> numberDensity_;
-    std::vector<long> row_, nearestWall;
+    std::vector<long> row_, nearestWall_;
     std::vector<int> cluster_;    // water cluster of each particle (-1: free surface)
     std::vector<char> pinned_;     // per cluster: touches no free surface, one particle pinned
-    std::vector<double> wallGap;
+    std::vector<double> wallGap_;
     std::vector<Eigen::Triplet<double>> triplets_;
     CellList<Dim> cells_;
     PairList pairs_;
