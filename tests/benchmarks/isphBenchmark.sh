@@ -3,7 +3,8 @@
 #  1. steps per second and the per-phase split of the 2D dam break at ~20k and ~100k particles,
 #     on 1 and 2 threads (about 30 steps from the start);
 #  2. iterations and time per solve of each pressure solver on the pressure matrix of a still
-#     water block at ~20k, ~100k and ~1M rows in 2D and 3D (3 steps each; CHOLMOD only up to ~100k).
+#     water block at ~20k, ~100k and ~1M rows in 2D and 3D (3 steps each; CHOLMOD and
+#     PBiCGStab(DILU) only up to 100k rows in 2D and 20k in 3D).
 # Usage: tests/benchmarks/isphBenchmark.sh [quick|large]
 #   quick: skip the 1M-row cases; large: only the 1M-row solver cases
 set -eu
@@ -76,7 +77,10 @@ DICT
           "$bin/sphdemDictionary" system/controlDict -entry writeInterval -set 1000
           for s in "PCG DIC" "PCG diagonal" "PCG BoomerAMG" "PBiCGStab DILU" "CHOLMOD none"; do
               set -- $s
-              [ "$1" = CHOLMOD ] && [ "$rows" -gt 200000 ] && continue
+              # Direct and ILU solvers beyond the sizes where they already lose by 10-500 times
+              # (measured: CHOLMOD 3.3 s and PBiCGStab(DILU) 27.6 s per solve at 20k rows in 3D).
+              [ "$1" = CHOLMOD ] && [ "$rows" -gt $((dim == 2 ? 200000 : 30000)) ] && continue
+              [ "$1" = PBiCGStab ] && [ "$rows" -gt $((dim == 2 ? 200000 : 30000)) ] && continue
               "$bin/sphdemDictionary" system/fvSolution -entry solvers/p/solver -set "$1"
               if [ "$1" = CHOLMOD ]; then "$bin/sphdemDictionary" system/fvSolution -entry solvers/p/preconditioner -remove 2>/dev/null || true
               else "$bin/sphdemDictionary" system/fvSolution -entry solvers/p/preconditioner -set "$2"; fi

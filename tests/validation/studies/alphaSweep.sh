@@ -2,12 +2,7 @@
 # The densityRelaxation (alpha) sweep on the still tank: pressure noise (L2 error against
 # rho g (H - y), in % of rho g H), bulk volume drift and the largest velocity after 1 s, for
 # alpha = 0, 0.001, 0.01, 0.1, 1. Prints a Markdown table; run from anywhere after ./Allwmake.
-set -eu
-project=$(cd "$(dirname "$0")/../../.." && pwd)
-export SPHDEM_PROJECT_DIR=$project
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cp "$project/tutorials/RunFunctions" "$work/"
+. "$(dirname "$0")/studySetup.sh"
 echo "| alpha | pressure L2 error (% of rho g H) | surface drift (dx) | max speed (% of sqrt(gH)) | bulk volume change (%) | steps | wall time (s) |"
 echo "|---|---|---|---|---|---|---|"
 for alpha in 0 0.001 0.01 0.1 1; do

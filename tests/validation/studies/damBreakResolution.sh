@@ -2,12 +2,7 @@
 # Dam-break front error against wall time: spacings a/10, a/20, a/40 with two pressure solvers
 # (PCG with incomplete Cholesky, PCG with BoomerAMG), run to t = 0.2 s (T = 3.7). Prints a Markdown
 # table; users pick a resolution from it. Run after ./Allwmake.
-set -eu
-project=$(cd "$(dirname "$0")/../../.." && pwd)
-export SPHDEM_PROJECT_DIR=$project
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cp "$project/tutorials/RunFunctions" "$work/"
+. "$(dirname "$0")/studySetup.sh"
 a=0.05715
 echo "| spacing | water particles | solver | steps | front error, unshifted max / rms (%) | best shift dT | shifted max / rms (%) | wall time (s) | pressure solve (s) |"
 echo "|---|---|---|---|---|---|---|---|---|"
