@@ -89,6 +89,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     std::vector<const ParticleSet<Dim>*> outputSets;
     for (const auto& s : sets) outputSets.push_back(&s);
     ParticleOutput<Dim> output(caseDir, time.value());
+    for (const ParticleSet<Dim>* w : walls) output.markStatic(w->name());
     const std::size_t tOutput = timers.phase("output");
     const StreamFormat format = time.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
     std::signal(SIGTERM, onSignal);

@@ -22,6 +22,7 @@ fs::path ParticleOutput<Dim>::write(const std::string& timeName, double time, lo
     });
     for (const ParticleSet<Dim>* set : sets)
     {
+        if (static_.count(set->name()) && series_.count(set->name())) continue;
         const std::string file = set->name() + "_" + std::to_string(index) + ".vtp";
         writeVTP(*set, caseDir_ / "VTK" / file);
         auto it = series_.find(set->name());

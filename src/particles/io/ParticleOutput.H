@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ public:
     // Series entries at or after `restartTime` are dropped (a continued run rewrites them).
     ParticleOutput(std::filesystem::path caseDir, double restartTime);
 
+    // A set that never changes (fixed walls) goes to VTK only at the first write of the run; the
+    // time directories keep it at every write, since a restart reads them.
+    void markStatic(const std::string& set) { static_.insert(set); }
+
     // `extra(tmpDir)` adds further files to the time directory before it is renamed (e.g. the
     // time state). Returns the time directory.
     std::filesystem::path write(const std::string& timeName, double time, long index, StreamFormat format,
@@ -32,6 +37,7 @@ private:
     std::filesystem::path caseDir_;
     double restartTime_;
     std::map<std::string, PVDSeries> series_;
+    std::set<std::string> static_;
 };
 
 extern template class ParticleOutput<2>;
