@@ -311,8 +311,9 @@ Dictionary& Dictionary::addDict(const std::string& key)
 bool Dictionary::remove(const std::string& key)
 {
     const auto before = entries_.size();
+    const Entry pattern(key, true, TokenList{});  // "#remove" takes regular expressions too
     entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
-                                  [&](const Entry& e) { return e.keyword() == key || (!e.isPattern() && Entry(key, true, TokenList{}).matches(e.keyword())); }),
+                                  [&](const Entry& e) { return e.keyword() == key || (!e.isPattern() && pattern.matches(e.keyword())); }),
                    entries_.end());
     reparentChildren();
     return entries_.size() != before;

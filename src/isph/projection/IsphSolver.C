@@ -115,9 +115,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         buildPairList(x, all_, cells_, 1.1 * R, true, pairs_);
     }
     const Domain<Dim>& domain = cells_.domain();
-    const auto disp = [&](const Vector<Dim>& a, const Vector<Dim>& b) {
-        return domain.anyPeriodic() ? domain.displacement(a, b) : Vector<Dim>(a - b);
-    };
+    const auto disp = [&](const Vector<Dim>& a, const Vector<Dim>& b) { return domain.displacement(a, b); };
 
     // ---- 1. predictor
     {
@@ -389,7 +387,7 @@ void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scal
             {
                 const unsigned j = pairs_.neighbours[q];
                 if (j >= nf) continue;
-                const Vector<Dim> r = domain.anyPeriodic() ? domain.displacement(all_[i], all_[j]) : Vector<Dim>(all_[i] - all_[j]);
+                const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
                 if (r.norm() >= R || kernel.dWdr(r.norm()) == 0) continue;
                 if (surface[j] > 0) touchesSurface = true;
                 else if (cluster_[j] < 0)
@@ -427,7 +425,7 @@ void IsphSolver<Dim>::computeShift(const Kernel& kernel, double dt)
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
         {
             const unsigned j = pairs_.neighbours[q];
-            const Vector<Dim> r = domain.anyPeriodic() ? domain.displacement(all_[i], all_[j]) : Vector<Dim>(all_[i] - all_[j]);
+            const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
             const double rn = r.norm();
             if (rn >= R || rn == 0) continue;
             const double ratio = kernel.W(rn) / Wdx;

@@ -18,14 +18,8 @@ struct Domain
     std::array<bool, Dim> periodic{};
 
     Vector<Dim> length() const { return upper - lower; }
-    bool anyPeriodic() const
-    {
-        for (bool p : periodic)
-            if (p) return true;
-        return false;
-    }
 
-    // x_i - x_j, shortest over the periodic images.
+    // x_i - x_j, shortest over the periodic images (plain x_i - x_j where nothing is periodic).
     Vector<Dim> displacement(const Vector<Dim>& xi, const Vector<Dim>& xj) const
     {
         Vector<Dim> d = xi - xj;

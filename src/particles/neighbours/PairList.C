@@ -14,7 +14,6 @@ void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vect
     const std::size_t n = query.size();
     const double r2 = radius * radius;
     const Domain<Dim>& domain = cells.domain();
-    const bool periodic = domain.anyPeriodic();
     const auto& cellStart = cells.cellStart();
     const auto& members = cells.particles();
     pairs.offsets.resize(n + 1);
@@ -46,7 +45,7 @@ void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vect
                 {
                     const unsigned j = members[k];
                     if (sameSet && j == i) continue;
-                    const Vector<Dim> d = periodic ? domain.displacement(xi, target[j]) : Vector<Dim>(xi - target[j]);
+                    const Vector<Dim> d = domain.displacement(xi, target[j]);
                     if (d.squaredNorm() < r2) buffer.push_back(j);
                 }
             });
