@@ -180,12 +180,15 @@ TEST(ParticleIO, pvdSeriesContinuesAcrossARestart)
         PVDSeries series(dir / "water.pvd", 0);
         for (int i = 0; i <= 4; ++i) series.add(0.1 * i, "water_" + std::to_string(i) + ".vtp");
     }
-    // Restart from t = 0.2: later entries were superseded, earlier ones stay.
+    // Restart from t = 0.2: later entries were superseded, earlier ones and the start state stay;
+    // the start time written again replaces its dataset.
     PVDSeries restarted(dir / "water.pvd", 0.2);
-    ASSERT_EQ(restarted.entries().size(), 2u);
-    restarted.add(0.2, "water_2.vtp");
+    ASSERT_EQ(restarted.entries().size(), 3u);
+    restarted.add(0.2, "water_2b.vtp");
     EXPECT_EQ(PVDSeries(dir / "water.pvd", 1e9).entries().size(), 3u);
     const std::string text = readTextFile(dir / "water.pvd");
     EXPECT_NE(text.find("timestep=\"0.10000000000000001\""), std::string::npos) << text;
+    EXPECT_NE(text.find("water_2b.vtp"), std::string::npos) << text;
+    EXPECT_EQ(text.find("water_2.vtp"), std::string::npos) << text;
     fs::remove_all(dir);
 }

@@ -1,6 +1,7 @@
 #include "VTKWriter.H"
 #include "fileOps/fileOps.H"
 
+#include <cmath>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
@@ -104,7 +105,8 @@ void writeVTP(const ParticleSet<Dim>& set, const fs::path& file, const std::vect
 PVDSeries::PVDSeries(fs::path pvdFile, double restartTime) : file_(std::move(pvdFile))
 {
     if (!fs::exists(file_)) return;
-    // Keep the datasets written before the restart time.
+    // Keep the datasets written up to the restart time (its own is the state the run starts from;
+    // the run writes only later times).
     std::ifstream in(file_);
     const std::regex dataset(R"re(<DataSet\s+timestep="([^"]+)"[^>]*file="([^"]+)")re");
     std::string line;
@@ -114,13 +116,15 @@ PVDSeries::PVDSeries(fs::path pvdFile, double restartTime) : file_(std::move(pvd
         if (std::regex_search(line, m, dataset))
         {
             const double t = std::stod(m[1]);
-            if (t < restartTime - 1e-12 * std::max(1.0, std::abs(restartTime))) entries_.emplace_back(t, m[2]);
+            if (t < restartTime + 1e-12 * std::max(1.0, std::abs(restartTime))) entries_.emplace_back(t, m[2]);
         }
     }
 }
 
 void PVDSeries::add(double time, const std::string& relativeFile)
 {
+    // A time written again (the start time of a restart) replaces its dataset.
+    if (!entries_.empty() && std::abs(entries_.back().first - time) <= 1e-12 * std::max(1.0, std::abs(time))) entries_.pop_back();
     entries_.emplace_back(time, relativeFile);
     write();
 }
