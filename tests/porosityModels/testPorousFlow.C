@@ -100,14 +100,15 @@ TEST(PorousFlow, DarcyForchheimerVelocityInAPeriodicBlock)
         const double a = l.resistance.a, b = l.resistance.b;
         const double U = (-a + std::sqrt(a * a + 4 * b * c.G)) / (2 * b);
         const double rate = c.eps / l.addedMass * (a + 2 * b * U);  // linearised relaxation rate
-        const double dt = std::min(1e-3, 0.1 * 1.3 * dx / U), steps = std::max(30.0, std::ceil(12 / rate / dt));
+        const double dt = std::min(1e-3, 0.1 * 1.3 * dx * c.eps / U), steps = std::max(30.0, std::ceil(12 / rate / dt));
         for (int k = 0; k < steps; ++k) solver.step(dt);
+        // The particles move with the pore velocity u; Darcy-Forchheimer is for the superficial eps u.
         double mean = 0, spread = 0;
-        for (const auto& u : water.field<Vector2>("U")) mean += u.x() / (n * n);
-        for (const auto& u : water.field<Vector2>("U")) spread = std::max(spread, std::abs(u.x() - mean) + std::abs(u.y()));
+        for (const auto& u : water.field<Vector2>("U")) mean += c.eps * u.x() / (n * n);
+        for (const auto& u : water.field<Vector2>("U")) spread = std::max(spread, std::abs(c.eps * u.x() - mean) + std::abs(u.y()));
         EXPECT_NEAR(mean / U, 1.0, 0.02) << c.regime << " eps " << c.eps;
         EXPECT_LT(spread, 1e-6 * U) << "the block moves as one";
-        std::cout << c.regime << " eps " << c.eps << ", d " << c.d << ": U " << mean << " m/s (Darcy-Forchheimer " << U
+        std::cout << c.regime << " eps " << c.eps << ", d " << c.d << ": superficial U " << mean << " m/s (Darcy-Forchheimer " << U
                   << ", error " << 100 * (mean / U - 1) << "%), a U / b U^2 = " << a / (b * U) << ", dt K eps/c_r = "
                   << dt * solver.resistanceRate() << '\n';
     }

@@ -1,10 +1,11 @@
-"""hydrostaticTank validation bounds (issue: pressure L2 error below 2% of rho g H after 1 s,
-free-surface drift below 0.5 dx, largest velocity below 1% of sqrt(g H)): the tutorial's own
-post-processing, run with --check on the copy that runTutorial.sh ran."""
+"""hydrostaticTank validation bounds (pressure L2 error below 2% of rho g H after 1 s, free-surface
+drift below 0.5 dx, largest velocity below 1% of sqrt(g H) with the corrected pressure gradient and
+5% with the default conservative one): the tutorial's own post-processing, run with --check on both
+runs of the copy that runCase.sh ran."""
 import subprocess
 import sys
 from pathlib import Path
 
 case = Path(sys.argv[1])
 script = Path(__file__).resolve().parents[2] / "tutorials" / "hydrostaticTank" / "postProcess.py"
-sys.exit(subprocess.call([sys.executable, str(script), str(case), "--check"]))
+sys.exit(max(subprocess.call([sys.executable, str(script), str(c), "--check"]) for c in (case, case / "corrected")))

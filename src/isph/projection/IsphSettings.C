@@ -27,9 +27,12 @@ IsphSettings<Dim> IsphSettings<Dim>::read(const fs::path& caseDir)
         s.wall = selectNamedOrDefault<WallCondition>(*isph, "wallCondition",
                                                      {{"noSlip", WallCondition::noSlip}, {"slip", WallCondition::slip}},
                                                      "wallCondition", WallCondition::noSlip);
+        s.pressureGradient = selectNamedOrDefault<PressureGradient>(
+            *isph, "pressureGradient", {{"conservative", PressureGradient::conservative}, {"corrected", PressureGradient::corrected}},
+            "pressureGradient", PressureGradient::conservative);
         s.shiftingCoefficient = isph->getCheckedOrDefault<double>("shiftingCoefficient", s.shiftingCoefficient,
                                                                   [](double a) { return a >= 0 && a <= 10; }, "a coefficient in [0, 10] (0: no shifting)");
-        isph->warnUnknownKeys({"densityRelaxation", "freeSurfaceThreshold", "wallCondition", "shiftingCoefficient"});
+        isph->warnUnknownKeys({"densityRelaxation", "freeSurfaceThreshold", "wallCondition", "shiftingCoefficient", "pressureGradient"});
     }
     const fs::path domainFile = caseDir / "constant" / "domainProperties";
     if (fs::exists(domainFile))

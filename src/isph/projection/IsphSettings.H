@@ -4,7 +4,8 @@
 //   constant/g                     gravity
 //   system/sphSchemes              kernel, smoothingLengthRatio
 //   system/fvSolution  ISPH { densityRelaxation 0.01; freeSurfaceThreshold 0.95;
-//                             wallCondition noSlip; shiftingCoefficient 2; }
+//                             wallCondition noSlip; shiftingCoefficient 2;
+//                             pressureGradient conservative; }
 //   constant/domainProperties      (optional) periodic directions: min, max, periodic (x)
 
 #include "case/CaseSettings.H"
@@ -17,6 +18,9 @@ namespace sphdem
 {
 
 enum class WallCondition { noSlip, slip };
+// The pressure gradient of the corrector: conservative (symmetric, energy-stable; for flows with
+// impacts, splashes and long runs) or corrected (consistent for linear fields; exact still water).
+enum class PressureGradient { conservative, corrected };
 
 
 template<int Dim>
@@ -31,6 +35,7 @@ struct IsphSettings
     // surface (Dirichlet p = 0).
     double freeSurfaceThreshold = 0.95;
     WallCondition wall = WallCondition::noSlip;
+    PressureGradient pressureGradient = PressureGradient::conservative;
     // Particle shifting (Skillen et al. 2013): dr = -A h |u| dt grad C, tangential at the free
     // surface; A = shiftingCoefficient, 0 switches it off.
     double shiftingCoefficient = 2;

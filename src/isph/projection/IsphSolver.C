@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -52,10 +53,17 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
             if (!walls->hasField(f)) throw FatalError("wall set '" + walls->name() + "' has no field '" + f + "'");
     fluid.template addField<scalar>("rho", settings.rho0);
     fluid.template addField<scalar>("freeSurface");
-    // A particle stands for the volume V0 of water and solid around it; its water mass is
-    // eps rho0 V0 (setPorosity rescales the masses), so V0 = m / (eps rho0).
-    const double eps0 = fluid.hasField("porosity") ? fluid.template field<scalar>("porosity")[0] : 1.0;
-    volume0_ = fluid.template field<scalar>("mass")[0] / (settings.rho0 * eps0);
+    // The lattice volume V0 (it sets dx and h): each particle stands for V = m / (eps rho0), V0
+    // where it was made (setPorosity gives the water made inside a porous zone the mass eps rho0 V0);
+    // particles that moved into another porosity since have other volumes, so V0 is the median.
+    {
+        const auto& mass = fluid.template field<scalar>("mass");
+        std::vector<double> volumes(fluid.size());
+        for (std::size_t i = 0; i < fluid.size(); ++i)
+            volumes[i] = mass[i] / (settings.rho0 * (fluid.hasField("porosity") ? fluid.template field<scalar>("porosity")[i] : 1.0));
+        std::nth_element(volumes.begin(), volumes.begin() + long(volumes.size() / 2), volumes.end());
+        volume0_ = volumes[volumes.size() / 2];
+    }
     dx_ = std::pow(volume0_, 1.0 / Dim);
     h_ = settings.kernel.smoothingLengthRatio * dx_;
     support_ = supportRatio(settings.kernel.kernel) * h_;
@@ -106,6 +114,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     static const std::vector<double> noDistance;
     const auto& wallDistance = walls_ ? walls_->template field<scalar>("wallDistance") : noDistance;
     const double V = volume0_;
+    const bool conservative = settings_.pressureGradient == PressureGradient::conservative;
 
     // ---- neighbours: one list per step, 10% skin for the move to x*
     {
@@ -132,7 +141,18 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     const auto& resA = porous ? fluid_.template field<scalar>("resistanceLinear") : noScalar;
     const auto& resB = porous ? fluid_.template field<scalar>("resistanceQuadratic") : noScalar;
     const auto& grainU = porous ? fluid_.template field<Vector<Dim>>("grainVelocity") : noVector;
-    if (porous) kappa_.resize(nf);
+    // Each particle carries a constant mass of water; in a porous zone that water fills only eps
+    // of the volume it stands for, V_i = m_i / (eps_i rho0), so the particles spread out there
+    // (DESIGN.md: they move with the pore velocity and carry the apparent density eps rho0).
+    // Clear water: every V_i is V, bit for bit.
+    volume_.assign(nf, V);
+    if (porous)
+    {
+        kappa_.resize(nf);
+        const auto& mass = fluid_.template field<scalar>("mass");
+        for (std::size_t i = 0; i < nf; ++i) volume_[i] = mass[i] / (rho0 * eps[i]);
+    }
+    const auto volumeOf = [&](unsigned j) { return j < nf ? volume_[j] : V; };
 
     // ---- 1. predictor
     {
@@ -144,7 +164,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
-            const double bodyFactor = porous ? eps[i] / cr[i] : 1.0, viscousFactor = porous ? nuFactor[i] / cr[i] : 1.0;
+            const double bodyFactor = porous ? 1.0 / cr[i] : 1.0, viscousFactor = porous ? nuFactor[i] / cr[i] : 1.0;
             Vector<Dim> a = bodyFactor * g;
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
             {
@@ -164,20 +184,21 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                     const double beta = std::min(1.5, 1 + wallDistance[w] / di);
                     du = noSlip ? Vector<Dim>(beta * u[i]) : Vector<Dim>(beta * u[i].dot(n) * n);
                 }
-                a += viscousFactor * (2 * nu * V * F * du);
+                a += viscousFactor * (2 * nu * volumeOf(j) * F * du);
             }
             if (!porous)
             {
                 uStar_[i] = u[i] + dt * a;
                 continue;
             }
-            // Resistance (a + b |u_r|) u_r, u_r = u - eps v_s, point-implicit with |u_r| from the
-            // last step: u* = (u + dt (a + (eps/c_r) K eps v_s)) / D, D = 1 + dt (eps/c_r) K. The
-            // pressure gradient enters with the same 1/D (kappa below), so a steady flow balances
-            // K u = g - grad p / rho exactly, and dt K may exceed 1 (sand at the flow's CFL step).
-            const double K = resA[i] + resB[i] * (u[i] - eps[i] * grainU[i]).norm();
-            const double decay = bodyFactor * K, D = 1 + dt * decay;
-            uStar_[i] = (u[i] + dt * a + dt * decay * eps[i] * grainU[i]) / D;
+            // Resistance (a + b |u_r|) u_r per unit water mass, u_r = eps (u - v_s) the superficial
+            // slip, point-implicit with |u_r| from the last step: u* = (u + dt (a + (eps K/c_r) v_s)) / D,
+            // D = 1 + dt eps K / c_r. The pressure gradient enters with the same 1/(c_r D) (kappa
+            // below), so a steady flow balances K eps u = g - grad p / rho exactly (Darcy-Forchheimer
+            // in the superficial velocity), and dt K may exceed 1 (sand at the flow's CFL step).
+            const double K = resA[i] + resB[i] * eps[i] * (u[i] - grainU[i]).norm();
+            const double decay = bodyFactor * eps[i] * K, D = 1 + dt * decay;
+            uStar_[i] = (u[i] + dt * a + dt * decay * grainU[i]) / D;
             kappa_[i] = bodyFactor / D;
             fastestDecay = std::max(fastestDecay, decay);
         }
@@ -192,17 +213,36 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     // ---- 2.-3. free surface and the pressure equation at x*
     {
         PhaseTimers::Scope s(timers_, tAssembly_);
-        numberDensity_.assign(nf, 0);
+        densityRatio_.assign(nf, 0);
         auto& surface = fluid_.template field<scalar>("freeSurface");
 #pragma omp parallel for schedule(static)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
-            double n = kernel.W(0);
-            for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
-                n += kernel.W(disp(all_[i], all_[pairs_.neighbours[q]]).norm());
-            numberDensity_[i] = n;
-            surface[i] = n < settings_.freeSurfaceThreshold * n0_ ? 1.0 : 0.0;
+            double ratio;
+            if (!porous)
+            {
+                double n = kernel.W(0);
+                for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+                    n += kernel.W(disp(all_[i], all_[pairs_.neighbours[q]]).norm());
+                ratio = n / n0_;
+            }
+            else
+            {
+                // Apparent density over its target eps_i rho0: water neighbours weighted by the water
+                // volume they carry relative to a lattice cell of i's medium, walls as if filled with
+                // that medium (weights exactly 1 in clear water).
+                const double cell = eps[i] * V;
+                double n = volume_[i] / V * kernel.W(0);
+                for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+                {
+                    const unsigned j = pairs_.neighbours[q];
+                    n += (j < nf ? eps[j] * volume_[j] / cell : 1.0) * kernel.W(disp(all_[i], all_[j]).norm());
+                }
+                ratio = n / n0_;
+            }
+            densityRatio_[i] = ratio;
+            surface[i] = ratio < settings_.freeSurfaceThreshold ? 1.0 : 0.0;
         }
         pinFloatingClusters(kernel, surface);
         row_.assign(nf, -1);
@@ -227,13 +267,22 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 if (rn >= R || rn == 0) continue;
                 const double dW = kernel.dWdr(rn);
                 const Vector<Dim> gradW = dW / rn * r;
-                double A = laplacianScale_ * 2 * V * dW * rn / (rn * rn + eta2);  // < 0
-                // div(kappa grad p) in porous zones: the harmonic mean of the pair's kappa keeps the
-                // matrix symmetric and is exactly 1 in clear water.
-                if (porous && j < nf) A *= 2 * kappa_[i] * kappa_[j] / (kappa_[i] + kappa_[j]);
+                // The pair's volume: symmetric (harmonic mean) so that the matrix is; V in clear water.
+                const double Vj = volumeOf(j), Vij = Vj == volume_[i] ? Vj : 2 * Vj * volume_[i] / (Vj + volume_[i]);
+                double A = laplacianScale_ * 2 * Vij * dW * rn / (rn * rn + eta2);  // < 0
+                // Porous zones: the water's continuity is div(eps u) = 0 (a particle entering a lower
+                // porosity expands its water), so the projection is div(eps kappa grad p) =
+                // rho0 div(eps u*)/dt; the harmonic mean of the pair's eps kappa keeps the matrix
+                // symmetric, and every factor is exactly 1 in clear water.
+                if (porous && j < nf)
+                {
+                    const double wi = eps[i] * kappa_[i], wj = eps[j] * kappa_[j];
+                    A *= 2 * wi * wj / (wi + wj);
+                }
                 if (j < nf)
                 {
-                    divergence += V * (uStar_[j] - uStar_[i]).dot(gradW);
+                    divergence += porous ? volume_[j] * (eps[j] * uStar_[j] - eps[i] * uStar_[i]).dot(gradW)
+                                         : volume_[j] * (uStar_[j] - uStar_[i]).dot(gradW);
                     diagonal -= A;
                     if (row_[j] >= 0) triplets_.emplace_back(ri, row_[j], A);
                 }
@@ -246,12 +295,13 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                     // water away from the walls (measured: a drift off the side walls of a tank).
                     const Vector<Dim>& n = wallNormal[j - nf];
                     const double un = uStar_[i].dot(n);
-                    wallFlux += A * rho0 / dt * un * n.dot(r);
+                    // (porous: the ghost that makes kappa dp/dn stop u*.n, on the row's eps kappa)
+                    wallFlux += (porous ? eps[i] : 1.0) * A * rho0 / dt * un * n.dot(r);
                 }
             }
             if (diagonal <= 0) diagonal = 1;  // isolated from other water: keep the row regular
             triplets_.emplace_back(ri, ri, diagonal);
-            const double source = divergence / dt + alpha * (1 - numberDensity_[i] / n0_) / (dt * dt);
+            const double source = divergence / dt + (porous ? eps[i] : 1.0) * alpha * (1 - densityRatio_[i]) / (dt * dt);
             rhs_[ri] = -rho0 * source + wallFlux;
             pressure_[ri] = p[i];
         }
@@ -290,39 +340,15 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         }
         for (std::size_t i = 0; i < nf; ++i) p[i] = std::max(p[i], 0.0);
         auto& rho = fluid_.template field<scalar>("rho");
-        // Distance of each water particle to the nearest wall surface (through the closest wall
-        // particle's normal and distance to the true surface).
-        nearestWall_.assign(nf, -1);
-        wallGap_.assign(nf, std::numeric_limits<double>::max());
-        if (nw > 0)
-#pragma omp parallel for schedule(static)
-            for (long li = 0; li < long(nf); ++li)
-            {
-                const std::size_t i = std::size_t(li);
-                double closest = std::numeric_limits<double>::max();
-                for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
-                {
-                    const unsigned j = pairs_.neighbours[q];
-                    if (j < nf) continue;
-                    const Vector<Dim> r = disp(all_[i], all_[j]);
-                    if (r.squaredNorm() < closest)
-                    {
-                        closest = r.squaredNorm();
-                        nearestWall_[i] = long(j - nf);
-                        wallGap_[i] = r.dot(wallNormal[j - nf]) - wallDistance[j - nf];
-                    }
-                }
-            }
+        findNearestWalls(all_);
         double maxSpeed = 0, maxAcceleration = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxSpeed, maxAcceleration)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
-            // grad p = B sum V (p_j - p_i) gradW over the water neighbours, with
+            // Corrected gradient B sum V (p_j - p_i) gradW over the water neighbours, with
             // B = [sum V (x_j - x_i) (x) gradW]^-1 over the same neighbours: exact for linear
-            // pressure fields also where the support is cut by the free surface or a wall. Walls act
-            // through the pressure equation only; a ghost pressure here would hold up the water
-            // beside a wall hydrostatically even while it falls (measured in the dam break).
+            // pressure fields also where the support is cut by the free surface or a wall.
             Vector<Dim> sum = Vector<Dim>::Zero();
             Tensor<Dim> moment = Tensor<Dim>::Zero();
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
@@ -333,15 +359,16 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 const double rn = r.norm();
                 if (rn >= R || rn == 0) continue;
                 const Vector<Dim> gradW = kernel.dWdr(rn) / rn * r;
-                sum += V * (p[j] - p[i]) * gradW;
-                moment -= V * r * gradW.transpose();
+                sum += volume_[j] * (p[j] - p[i]) * gradW;
+                moment -= volume_[j] * r * gradW.transpose();
             }
             Tensor<Dim> B;
             bool invertible = false;
             double determinant = 0;
             moment.computeInverseAndDetWithCheck(B, determinant, invertible);
             // A splash with few neighbours has a near-singular moment: use the plain sum there.
-            const Vector<Dim> gradP = invertible && std::abs(determinant) > 0.1 ? Vector<Dim>(B * sum) : sum;
+            Vector<Dim> gradP = invertible && std::abs(determinant) > 0.1 ? Vector<Dim>(B * sum) : sum;
+            if (conservative) gradP = conservativeGradient(kernel, i, gradP, dt, wallNormal);
             Vector<Dim> uNew = uStar_[i] - (porous ? dt * kappa_[i] : dt) / rho0 * gradP;
             // Kinematic no-penetration: within half a spacing of a wall surface, water does not
             // move further into it. The pressure condition cannot act on free-surface particles
@@ -355,13 +382,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             maxAcceleration = std::max(maxAcceleration, ((uNew - u[i]) / dt).norm());
             u[i] = uNew;
             maxSpeed = std::max(maxSpeed, uNew.norm());
-            rho[i] = rho0 * numberDensity_[i] / n0_;
-        }
-        // The water a particle carries follows the porosity where it is: eps rho0 V0.
-        if (porous)
-        {
-            auto& mass = fluid_.template field<scalar>("mass");
-            for (std::size_t i = 0; i < nf; ++i) mass[i] = eps[i] * rho0 * V;
+            rho[i] = rho0 * (porous ? eps[i] : 1.0) * densityRatio_[i];  // the apparent density
         }
         shift_.assign(nf, Vector<Dim>::Zero());
         if (settings_.shiftingCoefficient > 0) computeShift(kernel, dt);
@@ -400,6 +421,76 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
 
 template<int Dim>
 template<class Kernel>
+Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::size_t i, const Vector<Dim>& corrected, double dt,
+                                                  const std::vector<Vector<Dim>>& wallNormal) const
+{
+    // grad p_i = sum_j V (p_i + p_j) gradW_ij over water and walls: the negative adjoint of the
+    // divergence sum_j V (u_j - u_i).gradW_ij of the pressure equation, so the projection can only
+    // take kinetic energy out of the flow, and every pair pushes apart (p >= 0). A wall particle
+    // carries the ghost pressure of the projection's wall condition, p_w = p_i + (x_w - x_i).grad_t p
+    // - rho0/dt (u*.n)(n.(x_i - x_w)), with the tangential gradient grad_t p from the corrected one:
+    // then still water beside a wall of any orientation stays hydrostatic. Measured (doc/isph.md):
+    // with the corrected gradient alone a dam break gains energy at the far wall's impact
+    // (+13 J on 3.7 J at a/20 by 0.72 s) and blows up; with this one it loses energy steadily.
+    const std::size_t nf = fluid_.size();
+    const auto& p = fluid_.template field<scalar>("p");
+    const Domain<Dim>& domain = cells_.domain();
+    const double R = support_, rho0 = settings_.rho0;
+    Vector<Dim> gradP = Vector<Dim>::Zero();
+    for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+    {
+        const unsigned j = pairs_.neighbours[q];
+        const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
+        const double rn = r.norm();
+        if (rn >= R || rn == 0) continue;
+        double pj, Vj = volume0_;
+        if (j < nf) pj = p[j], Vj = volume_[j];
+        else
+        {
+            const Vector<Dim>& n = wallNormal[j - nf];
+            const Vector<Dim> tangential = corrected - corrected.dot(n) * n;
+            const double k = kappa_.size() == nf ? kappa_[i] : 1.0;  // porous: kappa dp/dn stops u*.n
+            pj = std::max(0.0, p[i] - r.dot(tangential) - rho0 / (k * dt) * uStar_[i].dot(n) * n.dot(r));
+        }
+        gradP += Vj * (p[i] + pj) * kernel.dWdr(rn) / rn * r;
+    }
+    return gradP;
+}
+
+template<int Dim>
+void IsphSolver<Dim>::findNearestWalls(const std::vector<Vector<Dim>>& water)
+{
+    // Distance of each water particle to the nearest wall surface (through the closest wall
+    // particle's normal and distance to the true surface); the wall positions are in all_.
+    const std::size_t nf = fluid_.size();
+    nearestWall_.assign(nf, -1);
+    wallGap_.assign(nf, std::numeric_limits<double>::max());
+    if (!walls_) return;
+    const auto& wallNormal = walls_->template field<Vector<Dim>>("wallNormal");
+    const auto& wallDistance = walls_->template field<scalar>("wallDistance");
+    const Domain<Dim>& domain = cells_.domain();
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < long(nf); ++li)
+    {
+        const std::size_t i = std::size_t(li);
+        double closest = std::numeric_limits<double>::max();
+        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+        {
+            const unsigned j = pairs_.neighbours[q];
+            if (j < nf) continue;
+            const Vector<Dim> r = domain.displacement(water[i], all_[j]);
+            if (r.squaredNorm() < closest)
+            {
+                closest = r.squaredNorm();
+                nearestWall_[i] = long(j - nf);
+                wallGap_[i] = r.dot(wallNormal[j - nf]) - wallDistance[j - nf];
+            }
+        }
+    }
+}
+
+template<int Dim>
+template<class Kernel>
 void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scalar>& surface)
 {
     // Water connected (within the kernel support) to no free-surface particle has its pressure
@@ -424,7 +515,7 @@ void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scal
         {
             const std::size_t i = stack.back();
             stack.pop_back();
-            if (numberDensity_[i] < numberDensity_[lowest]) lowest = i;
+            if (densityRatio_[i] < densityRatio_[lowest]) lowest = i;
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
             {
                 const unsigned j = pairs_.neighbours[q];
@@ -458,6 +549,7 @@ void IsphSolver<Dim>::computeShift(const Kernel& kernel, double dt)
     const auto& surface = fluid_.template field<scalar>("freeSurface");
     const Domain<Dim>& domain = cells_.domain();
     const double R = support_, V = volume0_, Wdx = kernel.W(dx_), A = settings_.shiftingCoefficient;
+    const std::size_t nfluid = fluid_.size();
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(nf); ++li)
     {
@@ -471,7 +563,7 @@ void IsphSolver<Dim>::computeShift(const Kernel& kernel, double dt)
             const double rn = r.norm();
             if (rn >= R || rn == 0) continue;
             const double ratio = kernel.W(rn) / Wdx;
-            gradC += V * (1 + 0.2 * ratio * ratio * ratio * ratio) * kernel.dWdr(rn) / rn * r;
+            gradC += (j < nfluid ? volume_[j] : V) * (1 + 0.2 * ratio * ratio * ratio * ratio) * kernel.dWdr(rn) / rn * r;
             if (j < nf && surface[j] > 0) nearSurface = true;
         }
         Vector<Dim> dr = -A * h_ * u[i].norm() * dt * gradC;

@@ -2,18 +2,23 @@
 // Stabilized ISPH (Asai et al. 2012) for one water set and its walls. One step:
 //  1. predictor   u* = u + dt (g + nu lap u), x* = x + dt u*       (Morris viscosity; walls mirror
 //                 the velocity across the true wall surface: no-slip or slip). In porous zones
-//                 (Akbari's unified equation, the particles moving with the superficial velocity)
-//                 u* = (u + dt (eps/c_r)(g + K eps v_s) + dt (nu_E/c_r) lap u) / D,
-//                 D = 1 + dt (eps/c_r) K, K = a + b |u - eps v_s| (point-implicit resistance)
-//  2. free surface: number density below freeSurfaceThreshold * bulk -> Dirichlet p = 0
-//  3. pressure    lap p / rho0 = div u* / dt + alpha (1 - n*/n0) / dt^2   (alpha: densityRelaxation)
-//                 (porous zones: div(kappa grad p), kappa = eps / (c_r D))
+//                 (Akbari's unified equation; the particles move with the pore velocity u, carry
+//                 a constant water mass m and stand for the volume m / (eps rho0))
+//                 u* = (u + dt g/c_r + dt (nu_E/c_r) lap u + dt (eps K/c_r) v_s) / D,
+//                 D = 1 + dt eps K/c_r, K = a + b eps |u - v_s| (point-implicit resistance)
+//  2. free surface: apparent density below freeSurfaceThreshold * eps rho0 -> Dirichlet p = 0
+//  3. pressure    lap p / rho0 = div u* / dt + alpha (1 - rho*/(eps rho0)) / dt^2  (alpha: densityRelaxation)
+//                 (porous zones: div(eps kappa grad p) / rho0 = div(eps u*) / dt + eps alpha (...),
+//                 kappa = 1 / (c_r D): the water's continuity div(eps u) = 0, so that water entering
+//                 a lower porosity expands)
 //                 walls enter as the projection's Neumann condition dp/dn = rho0/dt (u* - u_w).n
 //                 through ghost pressures, so the matrix stays symmetric positive definite and a
 //                 hydrostatic state is an exact discrete solution
-//  4. corrector   u = u* - dt grad p / rho0 (kernel-corrected gradient over the water
-//                 neighbours), x = x_old + dt u; within half a spacing of a wall the velocity
-//                 into the wall is removed; optional particle shifting (Skillen et al. 2013)
+//  4. corrector   u = u* - dt grad p / rho0, x = x_old + dt u; grad p conservative (the negative
+//                 adjoint of the divergence above, walls through ghost pressures: energy-stable)
+//                 or corrected (kernel-corrected over the water neighbours: exact for linear p);
+//                 within half a spacing of a wall the velocity into the wall is removed; optional
+//                 particle shifting (Skillen et al. 2013)
 // One pair list per step (with a skin) serves every sweep; the pair loops run on the concrete
 // kernel type (no virtual calls).
 
@@ -61,6 +66,10 @@ private:
     template<class Kernel> void computeShift(const Kernel& kernel, double dt);
     template<class Kernel> void pinFloatingClusters(const Kernel& kernel, std::vector<scalar>& surface);
     Domain<Dim> searchDomain() const;
+    template<class Kernel>
+    Vector<Dim> conservativeGradient(const Kernel& kernel, std::size_t i, const Vector<Dim>& corrected, double dt,
+                                     const std::vector<Vector<Dim>>& wallNormal) const;
+    void findNearestWalls(const std::vector<Vector<Dim>>& water);
 
     ParticleSet<Dim>& fluid_;
     const ParticleSet<Dim>* walls_;
@@ -76,8 +85,9 @@ private:
 
     // Work arrays kept between steps (no allocation once sizes settle).
     std::vector<Vector<Dim>> all_, uStar_, xOld_, shift_;
-    std::vector<double> kappa_;   // porous zones: eps / (c_r D), the pressure's weight
-    std::vector<double> numberDensity_;
+    std::vector<double> kappa_;   // porous zones: 1 / (c_r D), the pressure gradient's weight
+    std::vector<double> densityRatio_;     // apparent density / its target (number density / n0 in clear water)
+    std::vector<double> volume_;           // m / (eps rho0) of each water particle
     std::vector<long> row_, nearestWall_;
     std::vector<int> cluster_;    // water cluster of each particle (-1: free surface)
     std::vector<char> pinned_;     // per cluster: touches no free surface, one particle pinned

@@ -2,9 +2,10 @@
 // of OpenFOAM's setFields): a default porosity and grain size, then regions (box, cylinder,
 // sphere, closed STL, ...) with their own. Writes the static field constant/porosityField that
 // isphDem samples every step, and sets the water particles of the start time: porosity, d50, and
-// the mass eps rho V0 of the water they carry. The particles keep their lattice: they move with
-// the superficial velocity, whose divergence vanishes also in the medium, so their spacing stays
-// uniform (see doc/porousFlow.md). Everything is checked before anything is written.
+// the mass eps rho V0 of the water they carry, so that a particle made on the lattice inside the
+// medium stands for the volume V0 of water and rock (apparent density eps rho); from then on
+// every particle keeps its mass (see doc/porousFlow.md). Everything is checked before anything
+// is written.
 
 #include "PorousMedium.H"
 #include "dictionary/Dictionary.H"
