@@ -1,0 +1,26 @@
+"""porousDamBreak (the test suite runs Allrun -quick, 10 mm particles): the free surface against Liu
+et al. (1999) at every measured time for both closures, from the tutorial's
+postProcessing/porousDamBreak/rms.csv. Bound: mean RMS over t > 0 below 0.015 m (6% of the 0.24 m
+reservoir) and no single time above 0.025 m. Measured 0.0094 m (van Gent) at 10 mm; a solver that
+loses the water that enters the dam (each particle carrying eps rho V0 wherever it is, as before
+this bound) measured 0.023 m, so the bound catches mass loss in the porous zone."""
+import sys
+from pathlib import Path
+
+import numpy as np
+
+case = Path(sys.argv[1])
+table = case / "postProcessing" / "porousDamBreak" / "rms.csv"
+lines = [l for l in table.read_text().splitlines() if not l.startswith("#")]
+names = lines[0].split(",")[1:]
+values = np.array([[float(v) for v in l.split(",")] for l in lines[1:]])
+t = values[:, 0]
+failures = []
+for k, name in enumerate(names):
+    rms = values[t > 0, k + 1]
+    print(f"{name}: mean RMS {rms.mean():.4f} m, largest {rms.max():.4f} m over {len(rms)} times")
+    if not (rms.mean() < 0.015 and rms.max() < 0.025):
+        failures.append(name)
+assert len(names) == 2, f"expected two closures in {table}, found {names}"
+if failures:
+    sys.exit("porousDamBreak: free surface off the measurements for " + ", ".join(failures))
