@@ -1,0 +1,7 @@
+sphdem_library(coupling
+    SOURCES
+        drag/DragModel.C
+    DEPENDS
+        porosityModels
+        dem
+)

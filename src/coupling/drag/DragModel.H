@@ -1,0 +1,49 @@
+#pragma once
+// The water's drag on one grain, a sphere of diameter d (also in 2D, where the grains are spheres
+// in a slab one diameter thick), in the form the DEM integrates implicitly:
+//     F_d = beta (v_f - v_s),   beta >= 0 [kg/s]
+// with v_f the intrinsic (pore) water velocity and eps the porosity at the grain. The laws
+// (constant/couplingProperties, dragModel <name>; constants in <name>Coeffs):
+//     transmissive  the porous closure of constant/porosityProperties acting on the grains (the
+//                   source paper's eq. 4): F = eps rho (a + b |u_r|) u_r V_s / (1 - eps),
+//                   u_r = eps (v_f - v_s); the water feels exactly the unified equation's
+//                   resistance. Dense beds only: Ergun's a vanishes as eps -> 1.
+//     DiFelice      Di Felice (1994): F = 1/2 C_D rho pi d^2/4 eps^(2 - chi) |v_f - v_s| (v_f - v_s),
+//                   C_D = (0.63 + 4.8/sqrt(Re))^2, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2),
+//                   Re = eps |v_f - v_s| d / nu; valid from a single grain to a packed bed.
+//     Gidaspow      Gidaspow (1994): Ergun below eps = 0.8, Wen & Yu above,
+//                   C_D = 24/Re (1 + 0.15 Re^0.687) (Re < 1000, else 0.44), Re as Di Felice's.
+//     Stokes        3 pi mu d: one grain in still water at Re << 1 (verification).
+// All are evaluated per grain above the pair loops (one virtual call per grain).
+
+#include "dictionary/Dictionary.H"
+#include "resistance/ResistanceModel.H"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sphdem
+{
+
+struct DragInput
+{
+    double porosity = 1;   // eps at the grain
+    double diameter = 0;   // d [m]
+    double slipSpeed = 0;  // |v_f - v_s| [m/s]
+};
+
+class DragModel
+{
+public:
+    virtual ~DragModel() = default;
+    // dragModel from `coupling`; `porosity` (constant/porosityProperties) is needed by
+    // transmissive only and may be null otherwise. rho, nu: the water's.
+    static std::unique_ptr<DragModel> New(const Dictionary& coupling, const Dictionary* porosity, double rho, double nu);
+    static std::vector<std::string> names();
+
+    virtual std::string name() const = 0;
+    virtual double coefficient(const DragInput& in) const = 0;  // beta [kg/s]
+};
+
+}  // namespace sphdem

@@ -1,0 +1,1 @@
+sphdem_test(testDragModels SOURCES testDragModels.C DEPENDS coupling LABELS coupling)
