@@ -1,1 +1,2 @@
 sphdem_test(testDragModels SOURCES testDragModels.C DEPENDS coupling LABELS coupling)
+sphdem_test(testGrainPorosity SOURCES testGrainPorosity.C DEPENDS coupling LABELS coupling)

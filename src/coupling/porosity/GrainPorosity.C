@@ -1,0 +1,72 @@
+#include "GrainPorosity.H"
+
+#include "error/FatalError.H"
+#include "kernels/Kernels.H"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sphdem
+{
+
+template<int Dim>
+GrainPorosity<Dim>::GrainPorosity(double couplingLength, double minPorosity)
+    : couplingLength_(couplingLength), minPorosity_(minPorosity)
+{
+    if (!(couplingLength > 0)) throw FatalError("the coupling length must be > 0");
+    if (!(minPorosity > 0 && minPorosity < 1)) throw FatalError("the porosity floor must lie in (0, 1)");
+}
+
+template<int Dim>
+double GrainPorosity<Dim>::solidVolume(double d)
+{
+    return Dim == 3 ? M_PI / 6 * d * d * d : M_PI / 6 * d * d;
+}
+
+template<int Dim>
+void GrainPorosity<Dim>::compute(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, double rho,
+                                 std::vector<double>& eps)
+{
+    const std::size_t nf = water.size(), ng = grains.size();
+    eps.resize(nf, 1.0);
+    if (nf == 0) return;
+    // One list of water and grains; the water queries it within h_c.
+    all_.resize(nf + ng);
+    std::copy(water.position().begin(), water.position().end(), all_.begin());
+    std::copy(grains.position().begin(), grains.position().end(), all_.begin() + long(nf));
+    Domain<Dim> domain;
+    domain.lower = domain.upper = all_.front();
+    for (const auto& x : all_) domain.lower = domain.lower.cwiseMin(x), domain.upper = domain.upper.cwiseMax(x);
+    domain.lower.array() -= couplingLength_;
+    domain.upper.array() += couplingLength_;
+    cells_.build(all_, couplingLength_, domain);
+    buildPairList(water.position(), all_, cells_, couplingLength_, true, pairs_);
+
+    const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
+    const auto& mass = water.template field<scalar>("mass");
+    const auto& d = grains.template field<scalar>("d");
+    // A kernel less than a quarter filled (a splash, a corner) is not scaled further.
+    const double minFilled = 0.25;
+    std::vector<double> next(nf);
+#pragma omp parallel for schedule(static) if (nf > 8192)
+    for (long la = 0; la < long(nf); ++la)
+    {
+        const std::size_t a = std::size_t(la);
+        double solid = 0, filled = mass[a] / (eps[a] * rho) * kernel.W(0);
+        for (std::size_t q = pairs_.begin(a); q < pairs_.end(a); ++q)
+        {
+            const unsigned j = pairs_.neighbours[q];
+            const double W = kernel.W((water.position()[a] - all_[j]).norm());
+            if (j < nf) filled += mass[j] / (eps[j] * rho) * W;
+            else solid += solidVolume(d[j - nf]) * W;
+        }
+        const double shepard = std::clamp(filled, minFilled, 1.0);
+        next[a] = std::max(minPorosity_, 1 - solid / shepard);
+    }
+    eps.swap(next);
+}
+
+template class GrainPorosity<2>;
+template class GrainPorosity<3>;
+
+}  // namespace sphdem

@@ -1,0 +1,150 @@
+// Porosity from grains against packings of known porosity: a hexagonal pack of slab spheres in 2D
+// (eps = 1 - pi/(3 sqrt 3) = 0.3954) and a simple cubic pack of spheres in 3D (1 - pi/6 = 0.4764),
+// in the bulk and where the water ends (a floor, a wall or the free surface cuts the kernel: the
+// Shepard factor must keep the grains there at the mixture's weight, not at half of it); no grains
+// give eps = 1 exactly; the floor eps_min holds.
+
+#include "porosity/GrainPorosity.H"
+#include "testHelpers.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sphdem;
+
+namespace
+{
+const double rho = 1000, d = 2.7e-3, dx = 3e-3;
+
+template<int Dim>
+ParticleSet<Dim> waterLattice(const Vector<Dim>& lower, const Vector<Dim>& upper)
+{
+    ParticleSet<Dim> water("water", ParticleKind::fluid);
+    auto& m = water.template addField<scalar>("mass");
+    std::array<int, Dim> n;
+    long total = 1;
+    for (int k = 0; k < Dim; ++k) n[std::size_t(k)] = int(std::floor((upper[k] - lower[k]) / dx)), total *= n[std::size_t(k)];
+    water.append(std::size_t(total));
+    for (long p = 0; p < total; ++p)
+    {
+        long rest = p;
+        Vector<Dim> x;
+        for (int k = 0; k < Dim; ++k)
+        {
+            x[k] = lower[k] + (double(rest % n[std::size_t(k)]) + 0.5) * dx;
+            rest /= n[std::size_t(k)];
+        }
+        water.position()[std::size_t(p)] = x;
+        m[std::size_t(p)] = rho * std::pow(dx, Dim);
+    }
+    return water;
+}
+
+template<int Dim>
+ParticleSet<Dim> grainSet(const std::vector<Vector<Dim>>& x)
+{
+    ParticleSet<Dim> grains("grains", ParticleKind::grain);
+    grains.template addField<scalar>("d", d);
+    grains.append(x.size());
+    grains.position() = x;
+    return grains;
+}
+
+// Hexagonal rows of touching grains filling [0, L] x [0, H].
+std::vector<Vector2> hexagonalPack(double L, double H)
+{
+    std::vector<Vector2> x;
+    for (int k = 0; d / 2 + k * std::sqrt(3.0) / 2 * d < H; ++k)
+        for (int i = 0; d / 2 + i * d + (k % 2) * d / 2 < L; ++i) x.emplace_back(d / 2 + i * d + (k % 2) * d / 2, d / 2 + k * std::sqrt(3.0) / 2 * d);
+    return x;
+}
+
+template<int Dim>
+std::vector<double> porosity(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains)
+{
+    GrainPorosity<Dim> model(3 * d, 0.1);
+    std::vector<double> eps(water.size(), 1.0);
+    model.compute(water, grains, rho, eps);
+    return eps;
+}
+
+// The solid volume the water sees, sum_a V_a (1 - eps_a), over the grains' own: where the water
+// ends (a floor, a wall, the free surface) the Shepard factor must keep the grains at the
+// mixture's weight, or this falls short by the cut half-kernels.
+template<int Dim>
+double solidSeenOverSolid(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, const std::vector<double>& eps)
+{
+    double seen = 0, solid = 0;
+    for (std::size_t a = 0; a < water.size(); ++a) seen += std::pow(dx, Dim) * (1 - eps[a]);
+    for (double di : grains.template field<scalar>("d")) solid += GrainPorosity<Dim>::solidVolume(di);
+    return seen / solid;
+}
+
+// The bulk of a pack (farther than h_c from the ends of the block [0, L]^Dim): mean within 1% of
+// the exact porosity, each particle within 2%. Returns the solid volume seen over the grains'.
+template<int Dim>
+double checkAgainstPack(const char* name, const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains,
+                        const std::vector<double>& eps, double L, double exact)
+{
+    double mean = 0, worst = 0;
+    int n = 0;
+    for (std::size_t a = 0; a < water.size(); ++a)
+    {
+        const Vector<Dim>& x = water.position()[a];
+        if (x.minCoeff() > 3 * d && x.maxCoeff() < L - 3 * d) mean += eps[a], ++n, worst = std::max(worst, std::abs(eps[a] / exact - 1));
+    }
+    mean /= n;
+    const double seen = solidSeenOverSolid<Dim>(water, grains, eps);
+    std::cout << name << ": interior eps mean " << mean << " (exact " << exact << "), worst interior " << 100 * worst
+              << "%; solid volume seen by the water / grains' " << seen << "\n";
+    EXPECT_NEAR(mean / exact, 1, 0.01) << name;
+    EXPECT_LT(worst, 0.02) << name;
+    return seen;
+}
+}  // namespace
+
+// The kernel holds about 30 grains (h_c = 3d): the estimate of a hexagonal pack on a water
+// lattice unrelated to it scatters by the grains' discreteness. Bounds: the mean of the interior
+// within 1% and every interior particle within 2% (measured 0.6%); within h_c of one end of the
+// block (a floor, a wall, the free surface), where the Shepard factor divides by the part of the
+// kernel the mixture fills, the solid volume the water sees within 3% of the grains' (measured
+// 2.1% short, mostly at the corners; without the Shepard factor 4.8% short). Next to the ends the
+// estimate is up to 32% above the bulk porosity: no grain centre lies within d/2 of them, as in
+// real packs, whose porosity rises toward a wall.
+TEST(GrainPorosity, HexagonalPackOfSlabSpheres)
+{
+    const double L = 0.1;
+    const ParticleSet<2> water = waterLattice<2>(Vector2(0, 0), Vector2(L, L));
+    const ParticleSet<2> grains = grainSet<2>(hexagonalPack(L, L));
+    const double exact = 1 - M_PI / (3 * std::sqrt(3.0));
+    const std::vector<double> eps = porosity<2>(water, grains);
+    const double seen = checkAgainstPack<2>("hexagonal pack", water, grains, eps, L, exact);
+    EXPECT_NEAR(seen, 1, 0.03);
+}
+
+// Simple cubic pack of spheres; the kernel holds about 110 grains: interior mean within 1%, each
+// interior particle within 2%. (The solid volume seen is printed, not bounded: in a block only 12
+// grains wide the edges and corners, where kernels are less than a quarter filled, dominate.)
+TEST(GrainPorosity, SimpleCubicPackOfSpheres)
+{
+    const double L = 12 * d;
+    std::vector<Vector3> x;
+    for (int i = 0; i < 12; ++i)
+        for (int j = 0; j < 12; ++j)
+            for (int k = 0; k < 12; ++k) x.emplace_back((i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d);
+    const ParticleSet<3> water = waterLattice<3>(Vector3::Zero(), Vector3::Constant(L));
+    const ParticleSet<3> grains = grainSet<3>(x);
+    const std::vector<double> eps = porosity<3>(water, grains);
+    const double exact = 1 - M_PI / 6;
+    checkAgainstPack<3>("simple cubic pack", water, grains, eps, L, exact);
+}
+
+TEST(GrainPorosity, ClearWaterAndTheFloor)
+{
+    const ParticleSet<2> water = waterLattice<2>(Vector2(0, 0), Vector2(0.03, 0.03));
+    for (double e : porosity<2>(water, grainSet<2>({}))) ASSERT_EQ(e, 1.0);
+    // Grains stacked onto one spot: the floor holds.
+    const std::vector<Vector2> heap(200, Vector2(0.015, 0.015));
+    for (double e : porosity<2>(water, grainSet<2>(heap))) ASSERT_GE(e, 0.1);
+}
