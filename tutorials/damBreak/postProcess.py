@@ -28,6 +28,10 @@ for t, water in sphdemPost.series(case, "water"):
     height.append(x[nearWall, 1].max() / (2 * a) if nearWall.any() else 0.0)
     # Volume of the water from its density: the particles off the free surface (there the kernel
     # is cut and m/rho overstates the volume a particle stands for).
+    # (The start state, written by createParticles, has no solver fields yet.)
+    if "freeSurface" not in water:
+        volume.append(np.nan)
+        continue
     bulk = water["freeSurface"] == 0
     volume.append(np.sum(water["mass"][bulk] / water["rho"][bulk]) / np.sum(water["mass"][bulk] / 1000.0))
 times, front, height, volume = map(np.array, (times, front, height, volume))
@@ -51,7 +55,7 @@ unshifted, shifted = front_error(0.0), front_error(best)
 residual = np.loadtxt(here / "data" / "martinMoyce1952_residualHeight.csv", delimiter=",", comments="#", skiprows=2)
 inRange = residual[:, 0] <= tau.max()
 heightError = np.abs(np.interp(residual[inRange, 0], tau, height) - residual[inRange, 1]) / residual[inRange, 1]
-volumeChange = np.max(np.abs(volume - 1))
+volumeChange = np.nanmax(np.abs(volume - 1))
 print(f"front, 1 <= T <= 3: unshifted max {100 * unshifted.max():.1f}% rms {100 * np.sqrt(np.mean(unshifted ** 2)):.1f}%; "
       f"best shift dT = {best:+.3f}: max {100 * shifted.max():.1f}% rms {100 * np.sqrt(np.mean(shifted ** 2)):.1f}%")
 print(f"residual height, tau <= {tau.max():.2f}: max error {100 * heightError.max():.1f}%, rms {100 * np.sqrt(np.mean(heightError ** 2)):.1f}%")
