@@ -2,6 +2,7 @@ sphdem_library(coupling
     SOURCES
         drag/DragModel.C
         porosity/GrainPorosity.C
+        exchange/GrainFluidExchange.C
     DEPENDS
         porosityModels
         dem

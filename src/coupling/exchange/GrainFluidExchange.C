@@ -1,0 +1,126 @@
+#include "GrainFluidExchange.H"
+
+#include "kernels/Kernels.H"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sphdem
+{
+
+template<int Dim>
+GrainFluidExchange<Dim>::GrainFluidExchange(double couplingLength, const DragModel& drag, double rho)
+    : couplingLength_(couplingLength), rho_(rho), drag_(drag)
+{}
+
+template<int Dim>
+void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads)
+{
+    const std::size_t nf = water.size(), ng = grains.size();
+    loads.force.assign(ng, Vector<Dim>::Zero());
+    loads.dragCoefficient.assign(ng, 0.0);
+    loads.fluidVelocity.assign(ng, Vector<Dim>::Zero());
+    shepard_.assign(ng, 0.0);
+    thickness_.assign(ng, 1.0);
+    wetted_.assign(ng, 0.0);
+    porosity_.assign(ng, 1.0);
+    if (ng == 0 || nf == 0) return;
+
+    // Grains query the water within h_c.
+    all_ = water.position();
+    Domain<Dim> domain;
+    domain.lower = domain.upper = all_.front();
+    for (const auto& x : all_) domain.lower = domain.lower.cwiseMin(x), domain.upper = domain.upper.cwiseMax(x);
+    for (const auto& x : grains.position()) domain.lower = domain.lower.cwiseMin(x), domain.upper = domain.upper.cwiseMax(x);
+    domain.lower.array() -= couplingLength_;
+    domain.upper.array() += couplingLength_;
+    cells_.build(all_, couplingLength_, domain);
+    buildPairList(grains.position(), all_, cells_, couplingLength_, false, pairs_);
+    weights_.assign(pairs_.nPairs(), 0.0);
+
+    const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
+    const auto& m = water.template field<scalar>("mass");
+    const auto& u = water.template field<Vector<Dim>>("U");
+    const auto& p = water.template field<scalar>("p");
+    const bool porous = water.hasField("porosity");
+    const auto* eps = porous ? &water.template field<scalar>("porosity") : nullptr;
+    const auto& d = grains.template field<scalar>("d");
+    const auto& v = grains.template field<Vector<Dim>>("U");
+    const auto volume = [&](std::size_t a) { return m[a] / ((eps ? (*eps)[a] : 1.0) * rho_); };
+#pragma omp parallel for schedule(static) if (ng > 8192)
+    for (long li = 0; li < long(ng); ++li)
+    {
+        const std::size_t i = std::size_t(li);
+        const Vector<Dim>& xi = grains.position()[i];
+        double S = 0, porosity = 0;
+        Vector<Dim> velocity = Vector<Dim>::Zero();
+        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+        {
+            const std::size_t a = pairs_.neighbours[q];
+            const double w = volume(a) * kernel.W((xi - all_[a]).norm());
+            weights_[q] = w;
+            S += w;
+            velocity += w * u[a];
+            porosity += w * (eps ? (*eps)[a] : 1.0);
+        }
+        if (S <= 0) continue;  // out of the water: no fluid force
+        velocity /= S, porosity /= S;
+        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q) weights_[q] /= S;
+        if (Dim == 2) thickness_[i] = d[i];
+        // The pressure gradient by a weighted linear least-squares fit p ~ p0 + G.(x_a - x_i):
+        // exact for a linear field whatever part of the kernel the water fills (at the surface the
+        // grain lies outside the water, where an SPH difference from an interpolated p0 is not).
+        Eigen::Matrix<double, Dim + 1, Dim + 1> normal = Eigen::Matrix<double, Dim + 1, Dim + 1>::Zero();
+        Eigen::Matrix<double, Dim + 1, 1> rhs = Eigen::Matrix<double, Dim + 1, 1>::Zero();
+        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+        {
+            const std::size_t a = pairs_.neighbours[q];
+            Eigen::Matrix<double, Dim + 1, 1> basis;
+            basis << 1.0, all_[a] - xi;
+            normal += weights_[q] * basis * basis.transpose();
+            rhs += weights_[q] * p[a] * basis;
+        }
+        // The spread of the water about its centroid in the kernel: nearly one-dimensional (a grain
+        // beside a thin jet of water) gives no reliable gradient, and no pressure force.
+        const Tensor<Dim> spread = normal.template bottomRightCorner<Dim, Dim>() - normal.template bottomLeftCorner<Dim, 1>() * normal.template topRightCorner<1, Dim>();
+        const Eigen::SelfAdjointEigenSolver<Tensor<Dim>> shape(spread);
+        const bool wellShaped = shape.eigenvalues()(0) > 0.1 * shape.eigenvalues()(Dim - 1);
+        const Vector<Dim> gradP = wellShaped ? Vector<Dim>(normal.ldlt().solve(rhs).template tail<Dim>()) : Vector<Dim>::Zero();
+        const double theta = std::min(1.0, S), Vs = M_PI / 6 * d[i] * d[i] * d[i];
+        shepard_[i] = S;
+        wetted_[i] = theta;
+        porosity_[i] = porosity;
+        loads.force[i] = -theta * Vs * gradP;
+        loads.fluidVelocity[i] = velocity;
+        loads.dragCoefficient[i] = theta * drag_.coefficient({porosity, d[i], (velocity - v[i]).norm()});
+    }
+}
+
+template<int Dim>
+void GrainFluidExchange<Dim>::spreadReaction(const ParticleSet<Dim>& water, const GrainLoads<Dim>& loads,
+                                             std::vector<Vector<Dim>>& acceleration) const
+{
+    const auto& m = water.template field<scalar>("mass");
+    acceleration.resize(water.size(), Vector<Dim>::Zero());
+    // Serial over the grains, each scattering into its water neighbours (no atomics; the
+    // weights of a grain sum to one, so the water receives exactly the opposite of the drag).
+    for (std::size_t i = 0; i < loads.meanDrag.size() && i < thickness_.size(); ++i)
+    {
+        if (shepard_[i] <= 0) continue;
+        // In 2D the water is per unit depth and a grain a sphere in a slab d thick.
+        const Vector<Dim> reaction = -loads.meanDrag[i] / thickness_[i];
+        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+        {
+            const std::size_t a = pairs_.neighbours[q];
+            acceleration[a] += weights_[q] * reaction / m[a];
+        }
+    }
+}
+
+template class GrainFluidExchange<2>;
+template class GrainFluidExchange<3>;
+
+}  // namespace sphdem

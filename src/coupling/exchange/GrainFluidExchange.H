@@ -1,0 +1,60 @@
+#pragma once
+// The forces between the water and the grains, both ways, with a Wendland C2 kernel of support
+// h_c (the coupling length). At each grain i, over the water particles a within h_c
+// (V_a = m_a / (eps_a rho) their mixture volume, S_i = sum_a V_a W_ia):
+//     wetted fraction   theta_i = min(1, S_i)         (the part of the kernel under water)
+//     water velocity    u_i     = sum_a V_a u_a W_ia / S_i
+//     porosity          eps_i   = sum_a V_a eps_a W_ia / S_i
+//     pressure gradient grad p_i from a linear least-squares fit of p over those particles,
+//                       weighted by V_a W_ia (exact for linear fields, also where the free surface
+//                       cuts the kernel and the grain lies outside the water)
+// and the loads the DEM integrates: force -theta V_s grad p (buoyancy and seepage pressure: no
+// separate buoyancy may be added), drag theta beta(eps_i, d_i, |u_i - v_i|) (u_i - v_i),
+// implicit in each DEM sub-step. A grain out of the water (theta = 0) feels nothing; half out,
+// about half. The reaction -F_i of the drag is spread over the same water particles with the
+// Shepard-normalised weights V_a W_ia / S_i, so sum_a f_a = -sum_i F_i to round-off.
+
+#include "drag/DragModel.H"
+#include "neighbours/CellList.H"
+#include "neighbours/PairList.H"
+#include "particleSet/ParticleSet.H"
+#include "solver/DemSolver.H"
+
+#include <vector>
+
+namespace sphdem
+{
+
+template<int Dim>
+class GrainFluidExchange
+{
+public:
+    GrainFluidExchange(double couplingLength, const DragModel& drag, double rho);
+
+    // Interpolates the water at the grains and fills the DEM's loads (force, dragCoefficient,
+    // fluidVelocity); keeps the weights for spreadReaction.
+    void interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads);
+
+    // Force per unit water mass on each water particle [m/s^2] from the grains' drag
+    // (loads.meanDrag after the DEM advance), added to `acceleration`.
+    void spreadReaction(const ParticleSet<Dim>& water, const GrainLoads<Dim>& loads,
+                        std::vector<Vector<Dim>>& acceleration) const;
+
+    const std::vector<double>& wettedFraction() const { return wetted_; }
+    const std::vector<double>& porosityAtGrains() const { return porosity_; }
+
+private:
+    double couplingLength_, rho_;
+    const DragModel& drag_;
+    std::vector<Vector<Dim>> all_;
+    CellList<Dim> cells_;
+    PairList pairs_;                 // grains -> water
+    std::vector<double> shepard_, wetted_, porosity_;
+    std::vector<double> weights_;    // per grain-water pair: V_a W_ia / S_i
+    std::vector<double> thickness_;  // 2D: the slab thickness d of each grain (1 in 3D)
+};
+
+extern template class GrainFluidExchange<2>;
+extern template class GrainFluidExchange<3>;
+
+}  // namespace sphdem

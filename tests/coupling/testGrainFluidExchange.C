@@ -1,0 +1,121 @@
+// The water at the grains and the grains' reaction on the water: in still water a submerged grain
+// feels its buoyancy rho g V_s (from -V_s grad p: no separate buoyancy exists to be counted twice),
+// a grain half out of the water about half of it, a grain above the water nothing; the water's
+// velocity is interpolated at the grain; the drag coefficient is the model's, scaled by the wetted
+// fraction; the reaction spread to the water sums to minus the grains' drag to round-off.
+
+#include "exchange/GrainFluidExchange.H"
+#include "testHelpers.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sphdem;
+
+namespace
+{
+const double rho = 1000, nu = 1e-6, g = 9.81, H = 0.1, dx = 3e-3, d = 2.7e-3;
+
+// Still water to H on a lattice, hydrostatic pressure, and a linear velocity field
+// u = (0.1 + 2y, 0.5x) that a Shepard interpolation reproduces in the bulk.
+ParticleSet<2> water()
+{
+    ParticleSet<2> w("water", ParticleKind::fluid);
+    auto& m = w.addField<scalar>("mass");
+    auto& p = w.addField<scalar>("p");
+    auto& u = w.addField<Vector2>("U");
+    const int n = int(H / dx);
+    w.append(std::size_t(n * n));
+    for (int k = 0; k < n * n; ++k)
+    {
+        const Vector2 x((k % n + 0.5) * dx, (k / n + 0.5) * dx);
+        w.position()[std::size_t(k)] = x;
+        m[std::size_t(k)] = rho * dx * dx;
+        p[std::size_t(k)] = rho * g * (H - x.y());
+        u[std::size_t(k)] = Vector2(0.1 + 2 * x.y(), 0.5 * x.x());
+    }
+    return w;
+}
+
+ParticleSet<2> grains(const std::vector<Vector2>& x)
+{
+    ParticleSet<2> s("grains", ParticleKind::grain);
+    s.addField<scalar>("d", d);
+    s.addField<Vector2>("U");
+    s.append(x.size());
+    s.position() = x;
+    return s;
+}
+
+std::unique_ptr<DragModel> stokes()
+{
+    return DragModel::New(Dictionary::parse("dragModel Stokes;", "constant/couplingProperties"), nullptr, rho, nu);
+}
+}  // namespace
+
+// The least-squares pressure gradient is exact for the linear hydrostatic field, deep or at the
+// surface (round-off bound 1e-9). Deep the wetted fraction is 1 (the lattice's Shepard sum, 1%),
+// so the force is rho g V_s. With the grain's centre on the water's top edge the water fills 0.31
+// of the kernel (its upper half is air, and the top row lies dx/2 below the edge): the force is
+// that fraction of the buoyancy (bounds 0.25-0.6 on theta). Above the water (farther than h_c):
+// nothing.
+TEST(GrainFluidExchange, BuoyancyDeepAtAndAboveTheSurface)
+{
+    const ParticleSet<2> w = water();
+    const ParticleSet<2> s = grains({Vector2(0.05, 0.05), Vector2(0.05, H), Vector2(0.05, H + 4 * d)});
+    const auto model = stokes();
+    GrainFluidExchange<2> exchange(3 * d, *model, rho);
+    GrainLoads<2> loads;
+    exchange.interpolate(w, s, loads);
+    const double Vs = M_PI / 6 * d * d * d, buoyancy = rho * g * Vs;
+    const auto& theta = exchange.wettedFraction();
+    std::cout << "wetted fraction deep / surface / above: " << theta[0] << " / " << theta[1] << " / " << theta[2]
+              << "; vertical force over rho g V_s: " << loads.force[0].y() / buoyancy << " / " << loads.force[1].y() / buoyancy
+              << " / " << loads.force[2].y() / buoyancy << '\n';
+    EXPECT_NEAR(theta[0], 1, 0.01);
+    EXPECT_NEAR(loads.force[0].y() / buoyancy, theta[0], 1e-9);
+    EXPECT_NEAR(loads.force[0].x() / buoyancy, 0, 1e-9);
+    EXPECT_GT(theta[1], 0.25);
+    EXPECT_LT(theta[1], 0.6);
+    EXPECT_NEAR(loads.force[1].y() / buoyancy, theta[1], 1e-9);
+    EXPECT_EQ(theta[2], 0);
+    EXPECT_EQ(loads.force[2].norm(), 0);
+    EXPECT_EQ(loads.dragCoefficient[2], 0);
+}
+
+// The water velocity at a submerged grain: Shepard interpolation of u = (0.1 + 2y, 0.5x) on a
+// lattice symmetric about the grain is exact to round-off; off the lattice's symmetry it carries
+// the Shepard error, bounded here by 0.5% of |u|. The drag coefficient is Stokes' times theta.
+TEST(GrainFluidExchange, WaterVelocityAndDragAtAGrain)
+{
+    const ParticleSet<2> w = water();
+    const Vector2 xg(0.0512, 0.0437);
+    const ParticleSet<2> s = grains({xg});
+    const auto model = stokes();
+    GrainFluidExchange<2> exchange(3 * d, *model, rho);
+    GrainLoads<2> loads;
+    exchange.interpolate(w, s, loads);
+    const Vector2 exact(0.1 + 2 * xg.y(), 0.5 * xg.x());
+    EXPECT_LT((loads.fluidVelocity[0] - exact).norm(), 0.005 * exact.norm()) << loads.fluidVelocity[0].transpose();
+    EXPECT_NEAR(loads.dragCoefficient[0], exchange.wettedFraction()[0] * 3 * M_PI * rho * nu * d, 1e-15);
+}
+
+// The reaction: each grain's drag is spread with weights that sum to one, so the water's total
+// momentum change is minus the grains' (2D: per unit depth, F / d) to round-off.
+TEST(GrainFluidExchange, ReactionConservesMomentum)
+{
+    const ParticleSet<2> w = water();
+    const ParticleSet<2> s = grains({Vector2(0.03, 0.02), Vector2(0.031, 0.021), Vector2(0.07, 0.098), Vector2(0.05, 0.2)});
+    const auto model = stokes();
+    GrainFluidExchange<2> exchange(3 * d, *model, rho);
+    GrainLoads<2> loads;
+    exchange.interpolate(w, s, loads);
+    loads.meanDrag = {Vector2(1e-4, -2e-4), Vector2(-3e-5, 5e-5), Vector2(2e-4, 1e-4), Vector2(1, 1)};
+    std::vector<Vector2> acceleration(w.size(), Vector2::Zero());
+    exchange.spreadReaction(w, loads, acceleration);
+    Vector2 water = Vector2::Zero(), grain = Vector2::Zero();
+    for (std::size_t a = 0; a < w.size(); ++a) water += w.field<scalar>("mass")[a] * acceleration[a];
+    for (std::size_t i = 0; i < 3; ++i) grain += loads.meanDrag[i] / d;  // the fourth is out of the water
+    EXPECT_LT((water + grain).norm(), 1e-12 * grain.norm()) << (water + grain).transpose();
+}
