@@ -3,6 +3,7 @@ sphdem_library(coupling
         drag/DragModel.C
         porosity/GrainPorosity.C
         exchange/GrainFluidExchange.C
+        CouplingSettings.C
     DEPENDS
         porosityModels
         dem

@@ -12,8 +12,8 @@ namespace sphdem
 {
 
 template<int Dim>
-GrainFluidExchange<Dim>::GrainFluidExchange(double couplingLength, const DragModel& drag, double rho)
-    : couplingLength_(couplingLength), rho_(rho), drag_(drag)
+GrainFluidExchange<Dim>::GrainFluidExchange(double couplingLength, const DragModel& drag, double rho, PressureForces<Dim> forces)
+    : couplingLength_(couplingLength), rho_(rho), drag_(drag), forces_(forces)
 {}
 
 template<int Dim>
@@ -93,7 +93,9 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         shepard_[i] = S;
         wetted_[i] = theta;
         porosity_[i] = porosity;
-        loads.force[i] = -theta * Vs * gradP;
+        loads.force[i] = Vector<Dim>::Zero();
+        if (forces_.pressureGradient) loads.force[i] -= theta * Vs * gradP;
+        if (forces_.buoyancy) loads.force[i] -= theta * rho_ * Vs * forces_.gravity;
         loads.fluidVelocity[i] = velocity;
         loads.dragCoefficient[i] = theta * drag_.coefficient({porosity, d[i], (velocity - v[i]).norm()});
     }

@@ -8,8 +8,8 @@
 //     pressure gradient grad p_i from a linear least-squares fit of p over those particles,
 //                       weighted by V_a W_ia (exact for linear fields, also where the free surface
 //                       cuts the kernel and the grain lies outside the water)
-// and the loads the DEM integrates: force -theta V_s grad p (buoyancy and seepage pressure: no
-// separate buoyancy may be added), drag theta beta(eps_i, d_i, |u_i - v_i|) (u_i - v_i),
+// and the loads the DEM integrates: force -theta V_s grad p (buoyancy and seepage pressure; or,
+// instead, Archimedes' -theta rho V_s g), drag theta beta(eps_i, d_i, |u_i - v_i|) (u_i - v_i),
 // implicit in each DEM sub-step. A grain out of the water (theta = 0) feels nothing; half out,
 // about half. The reaction -F_i of the drag is spread over the same water particles with the
 // Shepard-normalised weights V_a W_ia / S_i, so sum_a f_a = -sum_i F_i to round-off.
@@ -25,11 +25,20 @@
 namespace sphdem
 {
 
+// Which pressure force the grains get (CouplingSettings refuses both at once).
+template<int Dim>
+struct PressureForces
+{
+    bool pressureGradient = true;                 // -theta V_s grad p
+    bool buoyancy = false;                        // -theta rho V_s g, Archimedes in still water
+    Vector<Dim> gravity = Vector<Dim>::Zero();
+};
+
 template<int Dim>
 class GrainFluidExchange
 {
 public:
-    GrainFluidExchange(double couplingLength, const DragModel& drag, double rho);
+    GrainFluidExchange(double couplingLength, const DragModel& drag, double rho, PressureForces<Dim> forces = {});
 
     // Interpolates the water at the grains and fills the DEM's loads (force, dragCoefficient,
     // fluidVelocity); keeps the weights for spreadReaction.
@@ -46,6 +55,7 @@ public:
 private:
     double couplingLength_, rho_;
     const DragModel& drag_;
+    PressureForces<Dim> forces_;
     std::vector<Vector<Dim>> all_;
     CellList<Dim> cells_;
     PairList pairs_;                 // grains -> water
