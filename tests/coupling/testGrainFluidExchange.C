@@ -15,7 +15,7 @@ using namespace sphdem;
 
 namespace
 {
-const double rho = 1000, nu = 1e-6, g = 9.81, H = 0.1, dx = 3e-3, d = 2.7e-3;
+const double rho = 1000, nu = 1e-6, g = 9.81, dx = 3e-3, H = 33 * dx, d = 2.7e-3;  // H on the lattice
 
 // Still water to H on a lattice, hydrostatic pressure, and a linear velocity field
 // u = (0.1 + 2y, 0.5x) that a Shepard interpolation reproduces in the bulk.
@@ -56,10 +56,9 @@ std::unique_ptr<DragModel> stokes()
 
 // The least-squares pressure gradient is exact for the linear hydrostatic field, deep or at the
 // surface (round-off bound 1e-9). Deep the wetted fraction is 1 (the lattice's Shepard sum, 1%),
-// so the force is rho g V_s. With the grain's centre on the water's top edge the water fills 0.31
-// of the kernel (its upper half is air, and the top row lies dx/2 below the edge): the force is
-// that fraction of the buoyancy (bounds 0.25-0.6 on theta). Above the water (farther than h_c):
-// nothing.
+// so the force is rho g V_s. With the grain's centre on the water's top edge the water fills half
+// the kernel (measured 0.499; bound 2%, the lattice's Shepard error) and the force is half the
+// buoyancy. Above the water (farther than h_c): nothing.
 TEST(GrainFluidExchange, BuoyancyDeepAtAndAboveTheSurface)
 {
     const ParticleSet<2> w = water();
@@ -76,8 +75,7 @@ TEST(GrainFluidExchange, BuoyancyDeepAtAndAboveTheSurface)
     EXPECT_NEAR(theta[0], 1, 0.01);
     EXPECT_NEAR(loads.force[0].y() / buoyancy, theta[0], 1e-9);
     EXPECT_NEAR(loads.force[0].x() / buoyancy, 0, 1e-9);
-    EXPECT_GT(theta[1], 0.25);
-    EXPECT_LT(theta[1], 0.6);
+    EXPECT_NEAR(theta[1], 0.5, 0.01);
     EXPECT_NEAR(loads.force[1].y() / buoyancy, theta[1], 1e-9);
     EXPECT_EQ(theta[2], 0);
     EXPECT_EQ(loads.force[2].norm(), 0);

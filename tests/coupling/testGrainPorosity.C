@@ -4,11 +4,13 @@
 // Shepard factor must keep the grains there at the mixture's weight, not at half of it); no grains
 // give eps = 1 exactly; the floor eps_min holds.
 
+#include "GrainVolume.H"
 #include "porosity/GrainPorosity.H"
 #include "testHelpers.H"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace sphdem;
@@ -77,7 +79,7 @@ double solidSeenOverSolid(const ParticleSet<Dim>& water, const ParticleSet<Dim>&
 {
     double seen = 0, solid = 0;
     for (std::size_t a = 0; a < water.size(); ++a) seen += std::pow(dx, Dim) * (1 - eps[a]);
-    for (double di : grains.template field<scalar>("d")) solid += GrainPorosity<Dim>::solidVolume(di);
+    for (double di : grains.template field<scalar>("d")) solid += solidVolume<Dim>(di);
     return seen / solid;
 }
 
@@ -144,7 +146,8 @@ TEST(GrainPorosity, ClearWaterAndTheFloor)
 {
     const ParticleSet<2> water = waterLattice<2>(Vector2(0, 0), Vector2(0.03, 0.03));
     for (double e : porosity<2>(water, grainSet<2>({}))) ASSERT_EQ(e, 1.0);
-    // Grains stacked onto one spot: the floor holds.
+    // Grains stacked onto one spot: the water there reaches the floor 0.1 exactly, none below it.
     const std::vector<Vector2> heap(200, Vector2(0.015, 0.015));
-    for (double e : porosity<2>(water, grainSet<2>(heap))) ASSERT_GE(e, 0.1);
+    const std::vector<double> eps = porosity<2>(water, grainSet<2>(heap));
+    EXPECT_EQ(*std::min_element(eps.begin(), eps.end()), 0.1);
 }

@@ -1,5 +1,7 @@
 #include "DragModel.H"
 
+#include "GrainVolume.H"
+
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
@@ -11,8 +13,6 @@ namespace sphdem
 
 namespace
 {
-
-double sphereVolume(double d) { return M_PI / 6 * d * d * d; }
 
 // Below this porosity distance from 1 the 1/(1 - eps) of the per-grain laws is evaluated at it:
 // the bed laws' numerators vanish there at least as fast, so beta stays finite.

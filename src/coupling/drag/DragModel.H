@@ -3,7 +3,7 @@
 // in a slab one diameter thick), in the form the DEM integrates implicitly:
 //     F_d = beta (v_f - v_s),   beta >= 0 [kg/s]
 // with v_f the intrinsic (pore) water velocity and eps the porosity at the grain. The laws
-// (constant/couplingProperties, dragModel <name>; constants in <name>Coeffs):
+// (constant/couplingProperties, dragModel <name>; their constants are the published ones):
 //     transmissive  the porous closure of constant/porosityProperties acting on the grains (the
 //                   source paper's eq. 4): F = eps rho (a + b |u_r|) u_r V_s / (1 - eps),
 //                   u_r = eps (v_f - v_s); the water feels exactly the unified equation's

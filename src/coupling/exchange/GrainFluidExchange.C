@@ -1,6 +1,8 @@
 #include "GrainFluidExchange.H"
 
+#include "GrainVolume.H"
 #include "kernels/Kernels.H"
+#include "solver/GrainPairs.H"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -23,7 +25,6 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     loads.force.assign(ng, Vector<Dim>::Zero());
     loads.dragCoefficient.assign(ng, 0.0);
     loads.fluidVelocity.assign(ng, Vector<Dim>::Zero());
-    shepard_.assign(ng, 0.0);
     thickness_.assign(ng, 1.0);
     wetted_.assign(ng, 0.0);
     porosity_.assign(ng, 1.0);
@@ -31,13 +32,8 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
 
     // Grains query the water within h_c.
     all_ = water.position();
-    Domain<Dim> domain;
-    domain.lower = domain.upper = all_.front();
-    for (const auto& x : all_) domain.lower = domain.lower.cwiseMin(x), domain.upper = domain.upper.cwiseMax(x);
-    for (const auto& x : grains.position()) domain.lower = domain.lower.cwiseMin(x), domain.upper = domain.upper.cwiseMax(x);
-    domain.lower.array() -= couplingLength_;
-    domain.upper.array() += couplingLength_;
-    cells_.build(all_, couplingLength_, domain);
+    // The cells span the water; grains beyond it find no neighbours (the list clamps queries).
+    cells_.build(all_, couplingLength_, enclosingDomain(all_, couplingLength_));
     buildPairList(grains.position(), all_, cells_, couplingLength_, false, pairs_);
     weights_.assign(pairs_.nPairs(), 0.0);
 
@@ -89,11 +85,9 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         const Eigen::SelfAdjointEigenSolver<Tensor<Dim>> shape(spread);
         const bool wellShaped = shape.eigenvalues()(0) > 0.1 * shape.eigenvalues()(Dim - 1);
         const Vector<Dim> gradP = wellShaped ? Vector<Dim>(normal.ldlt().solve(rhs).template tail<Dim>()) : Vector<Dim>::Zero();
-        const double theta = std::min(1.0, S), Vs = M_PI / 6 * d[i] * d[i] * d[i];
-        shepard_[i] = S;
+        const double theta = std::min(1.0, S), Vs = sphereVolume(d[i]);
         wetted_[i] = theta;
         porosity_[i] = porosity;
-        loads.force[i] = Vector<Dim>::Zero();
         if (forces_.pressureGradient) loads.force[i] -= theta * Vs * gradP;
         if (forces_.buoyancy) loads.force[i] -= theta * rho_ * Vs * forces_.gravity;
         loads.fluidVelocity[i] = velocity;
@@ -111,7 +105,7 @@ void GrainFluidExchange<Dim>::spreadReaction(const ParticleSet<Dim>& water, cons
     // weights of a grain sum to one, so the water receives exactly the opposite of the drag).
     for (std::size_t i = 0; i < loads.meanDrag.size() && i < thickness_.size(); ++i)
     {
-        if (shepard_[i] <= 0) continue;
+        if (wetted_[i] <= 0) continue;
         // In 2D the water is per unit depth and a grain a sphere in a slab d thick.
         const Vector<Dim> reaction = -loads.meanDrag[i] / thickness_[i];
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)

@@ -59,7 +59,7 @@ private:
     std::vector<Vector<Dim>> all_;
     CellList<Dim> cells_;
     PairList pairs_;                 // grains -> water
-    std::vector<double> shepard_, wetted_, porosity_;
+    std::vector<double> wetted_, porosity_;
     std::vector<double> weights_;    // per grain-water pair: V_a W_ia / S_i
     std::vector<double> thickness_;  // 2D: the slab thickness d of each grain (1 in 3D)
 };

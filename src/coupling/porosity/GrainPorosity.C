@@ -1,6 +1,8 @@
 #include "GrainPorosity.H"
 
+#include "GrainVolume.H"
 #include "error/FatalError.H"
+#include "solver/GrainPairs.H"
 #include "kernels/Kernels.H"
 
 #include <algorithm>
@@ -18,12 +20,6 @@ GrainPorosity<Dim>::GrainPorosity(double couplingLength, double minPorosity)
 }
 
 template<int Dim>
-double GrainPorosity<Dim>::solidVolume(double d)
-{
-    return Dim == 3 ? M_PI / 6 * d * d * d : M_PI / 6 * d * d;
-}
-
-template<int Dim>
 void GrainPorosity<Dim>::compute(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, double rho,
                                  std::vector<double>& eps)
 {
@@ -34,12 +30,7 @@ void GrainPorosity<Dim>::compute(const ParticleSet<Dim>& water, const ParticleSe
     all_.resize(nf + ng);
     std::copy(water.position().begin(), water.position().end(), all_.begin());
     std::copy(grains.position().begin(), grains.position().end(), all_.begin() + long(nf));
-    Domain<Dim> domain;
-    domain.lower = domain.upper = all_.front();
-    for (const auto& x : all_) domain.lower = domain.lower.cwiseMin(x), domain.upper = domain.upper.cwiseMax(x);
-    domain.lower.array() -= couplingLength_;
-    domain.upper.array() += couplingLength_;
-    cells_.build(all_, couplingLength_, domain);
+    cells_.build(all_, couplingLength_, enclosingDomain(all_, couplingLength_));
     buildPairList(water.position(), all_, cells_, couplingLength_, true, pairs_);
 
     const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
@@ -58,7 +49,7 @@ void GrainPorosity<Dim>::compute(const ParticleSet<Dim>& water, const ParticleSe
             const unsigned j = pairs_.neighbours[q];
             const double W = kernel.W((water.position()[a] - all_[j]).norm());
             if (j < nf) filled += mass[j] / (eps[j] * rho) * W;
-            else solid += solidVolume(d[j - nf]) * W;
+            else solid += solidVolume<Dim>(d[j - nf]) * W;
         }
         const double shepard = std::clamp(filled, minFilled, 1.0);
         next[a] = std::max(minPorosity_, 1 - solid / shepard);

@@ -25,9 +25,6 @@ class GrainPorosity
 public:
     GrainPorosity(double couplingLength, double minPorosity);
 
-    // Solid volume of a grain of diameter d (per unit depth in 2D).
-    static double solidVolume(double d);
-
     // Sets eps at the water particles. `eps` holds the last porosity on entry (1 at the start;
     // it gives the water's mixture volumes of the Shepard factor).
     void compute(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, double rho, std::vector<double>& eps);

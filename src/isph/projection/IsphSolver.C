@@ -58,9 +58,9 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     // particles that moved into another porosity since have other volumes, so V0 is the median.
     {
         const auto& mass = fluid.template field<scalar>("mass");
+        const std::vector<scalar>* eps = fluid.hasField("porosity") ? &fluid.template field<scalar>("porosity") : nullptr;
         std::vector<double> volumes(fluid.size());
-        for (std::size_t i = 0; i < fluid.size(); ++i)
-            volumes[i] = mass[i] / (settings.rho0 * (fluid.hasField("porosity") ? fluid.template field<scalar>("porosity")[i] : 1.0));
+        for (std::size_t i = 0; i < fluid.size(); ++i) volumes[i] = mass[i] / (settings.rho0 * (eps ? (*eps)[i] : 1.0));
         std::nth_element(volumes.begin(), volumes.begin() + long(volumes.size() / 2), volumes.end());
         volume0_ = volumes[volumes.size() / 2];
     }
@@ -340,7 +340,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         }
         for (std::size_t i = 0; i < nf; ++i) p[i] = std::max(p[i], 0.0);
         auto& rho = fluid_.template field<scalar>("rho");
-        findNearestWalls(all_);
+        findNearestWalls();
         double maxSpeed = 0, maxAcceleration = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxSpeed, maxAcceleration)
         for (long li = 0; li < long(nf); ++li)
@@ -368,7 +368,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             moment.computeInverseAndDetWithCheck(B, determinant, invertible);
             // A splash with few neighbours has a near-singular moment: use the plain sum there.
             Vector<Dim> gradP = invertible && std::abs(determinant) > 0.1 ? Vector<Dim>(B * sum) : sum;
-            if (conservative) gradP = conservativeGradient(kernel, i, gradP, dt, wallNormal);
+            if (conservative) gradP = conservativeGradient(kernel, i, gradP, dt, wallNormal, porous);
             Vector<Dim> uNew = uStar_[i] - (porous ? dt * kappa_[i] : dt) / rho0 * gradP;
             // Kinematic no-penetration: within half a spacing of a wall surface, water does not
             // move further into it. The pressure condition cannot act on free-surface particles
@@ -422,7 +422,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
 template<int Dim>
 template<class Kernel>
 Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::size_t i, const Vector<Dim>& corrected, double dt,
-                                                  const std::vector<Vector<Dim>>& wallNormal) const
+                                                  const std::vector<Vector<Dim>>& wallNormal, bool porous) const
 {
     // grad p_i = sum_j V (p_i + p_j) gradW_ij over water and walls: the negative adjoint of the
     // divergence sum_j V (u_j - u_i).gradW_ij of the pressure equation, so the projection can only
@@ -449,7 +449,7 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::siz
         {
             const Vector<Dim>& n = wallNormal[j - nf];
             const Vector<Dim> tangential = corrected - corrected.dot(n) * n;
-            const double k = kappa_.size() == nf ? kappa_[i] : 1.0;  // porous: kappa dp/dn stops u*.n
+            const double k = porous ? kappa_[i] : 1.0;  // porous: kappa dp/dn stops u*.n
             pj = std::max(0.0, p[i] - r.dot(tangential) - rho0 / (k * dt) * uStar_[i].dot(n) * n.dot(r));
         }
         gradP += Vj * (p[i] + pj) * kernel.dWdr(rn) / rn * r;
@@ -458,10 +458,10 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::siz
 }
 
 template<int Dim>
-void IsphSolver<Dim>::findNearestWalls(const std::vector<Vector<Dim>>& water)
+void IsphSolver<Dim>::findNearestWalls()
 {
-    // Distance of each water particle to the nearest wall surface (through the closest wall
-    // particle's normal and distance to the true surface); the wall positions are in all_.
+    // Distance of each water particle at its predicted position to the nearest wall surface
+    // (through the closest wall particle's normal and distance to the true surface), from all_.
     const std::size_t nf = fluid_.size();
     nearestWall_.assign(nf, -1);
     wallGap_.assign(nf, std::numeric_limits<double>::max());
@@ -478,7 +478,7 @@ void IsphSolver<Dim>::findNearestWalls(const std::vector<Vector<Dim>>& water)
         {
             const unsigned j = pairs_.neighbours[q];
             if (j < nf) continue;
-            const Vector<Dim> r = domain.displacement(water[i], all_[j]);
+            const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
             if (r.squaredNorm() < closest)
             {
                 closest = r.squaredNorm();
@@ -549,7 +549,6 @@ void IsphSolver<Dim>::computeShift(const Kernel& kernel, double dt)
     const auto& surface = fluid_.template field<scalar>("freeSurface");
     const Domain<Dim>& domain = cells_.domain();
     const double R = support_, V = volume0_, Wdx = kernel.W(dx_), A = settings_.shiftingCoefficient;
-    const std::size_t nfluid = fluid_.size();
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(nf); ++li)
     {
@@ -563,7 +562,7 @@ void IsphSolver<Dim>::computeShift(const Kernel& kernel, double dt)
             const double rn = r.norm();
             if (rn >= R || rn == 0) continue;
             const double ratio = kernel.W(rn) / Wdx;
-            gradC += (j < nfluid ? volume_[j] : V) * (1 + 0.2 * ratio * ratio * ratio * ratio) * kernel.dWdr(rn) / rn * r;
+            gradC += (j < nf ? volume_[j] : V) * (1 + 0.2 * ratio * ratio * ratio * ratio) * kernel.dWdr(rn) / rn * r;
             if (j < nf && surface[j] > 0) nearSurface = true;
         }
         Vector<Dim> dr = -A * h_ * u[i].norm() * dt * gradC;

@@ -68,8 +68,8 @@ private:
     Domain<Dim> searchDomain() const;
     template<class Kernel>
     Vector<Dim> conservativeGradient(const Kernel& kernel, std::size_t i, const Vector<Dim>& corrected, double dt,
-                                     const std::vector<Vector<Dim>>& wallNormal) const;
-    void findNearestWalls(const std::vector<Vector<Dim>>& water);
+                                     const std::vector<Vector<Dim>>& wallNormal, bool porous) const;
+    void findNearestWalls();
 
     ParticleSet<Dim>& fluid_;
     const ParticleSet<Dim>* walls_;
