@@ -346,29 +346,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
-            // Corrected gradient B sum V (p_j - p_i) gradW over the water neighbours, with
-            // B = [sum V (x_j - x_i) (x) gradW]^-1 over the same neighbours: exact for linear
-            // pressure fields also where the support is cut by the free surface or a wall.
-            Vector<Dim> sum = Vector<Dim>::Zero();
-            Tensor<Dim> moment = Tensor<Dim>::Zero();
-            for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
-            {
-                const unsigned j = pairs_.neighbours[q];
-                if (j >= nf) continue;
-                const Vector<Dim> r = disp(all_[i], all_[j]);
-                const double rn = r.norm();
-                if (rn >= R || rn == 0) continue;
-                const Vector<Dim> gradW = kernel.dWdr(rn) / rn * r;
-                sum += volume_[j] * (p[j] - p[i]) * gradW;
-                moment -= volume_[j] * r * gradW.transpose();
-            }
-            Tensor<Dim> B;
-            bool invertible = false;
-            double determinant = 0;
-            moment.computeInverseAndDetWithCheck(B, determinant, invertible);
-            // A splash with few neighbours has a near-singular moment: use the plain sum there.
-            Vector<Dim> gradP = invertible && std::abs(determinant) > 0.1 ? Vector<Dim>(B * sum) : sum;
-            if (conservative) gradP = conservativeGradient(kernel, i, gradP, dt, wallNormal, porous);
+            const Vector<Dim> gradP = conservative ? conservativeGradient(kernel, i, dt, wallNormal, porous) : correctedGradient(kernel, i);
             Vector<Dim> uNew = uStar_[i] - (porous ? dt * kappa_[i] : dt) / rho0 * gradP;
             // Kinematic no-penetration: within half a spacing of a wall surface, water does not
             // move further into it. The pressure condition cannot act on free-surface particles
@@ -421,7 +399,38 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
 
 template<int Dim>
 template<class Kernel>
-Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::size_t i, const Vector<Dim>& corrected, double dt,
+Vector<Dim> IsphSolver<Dim>::correctedGradient(const Kernel& kernel, std::size_t i) const
+{
+    // B sum V (p_j - p_i) gradW over the water neighbours, with B = [sum V (x_j - x_i) (x) gradW]^-1
+    // over the same neighbours: exact for linear pressure fields also where the support is cut by
+    // the free surface or a wall.
+    const std::size_t nf = fluid_.size();
+    const auto& p = fluid_.template field<scalar>("p");
+    const Domain<Dim>& domain = cells_.domain();
+    Vector<Dim> sum = Vector<Dim>::Zero();
+    Tensor<Dim> moment = Tensor<Dim>::Zero();
+    for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+    {
+        const unsigned j = pairs_.neighbours[q];
+        if (j >= nf) continue;
+        const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
+        const double rn = r.norm();
+        if (rn >= support_ || rn == 0) continue;
+        const Vector<Dim> gradW = kernel.dWdr(rn) / rn * r;
+        sum += volume_[j] * (p[j] - p[i]) * gradW;
+        moment -= volume_[j] * r * gradW.transpose();
+    }
+    Tensor<Dim> B;
+    bool invertible = false;
+    double determinant = 0;
+    moment.computeInverseAndDetWithCheck(B, determinant, invertible);
+    // A splash with few neighbours has a near-singular moment: use the plain sum there.
+    return invertible && std::abs(determinant) > 0.1 ? Vector<Dim>(B * sum) : sum;
+}
+
+template<int Dim>
+template<class Kernel>
+Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::size_t i, double dt,
                                                   const std::vector<Vector<Dim>>& wallNormal, bool porous) const
 {
     // grad p_i = sum_j V (p_i + p_j) gradW_ij over water and walls: the negative adjoint of the
@@ -436,7 +445,8 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::siz
     const auto& p = fluid_.template field<scalar>("p");
     const Domain<Dim>& domain = cells_.domain();
     const double R = support_, rho0 = settings_.rho0;
-    Vector<Dim> gradP = Vector<Dim>::Zero();
+    Vector<Dim> gradP = Vector<Dim>::Zero(), corrected;
+    bool haveCorrected = false;  // needed only beside walls
     for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
     {
         const unsigned j = pairs_.neighbours[q];
@@ -447,6 +457,7 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::siz
         if (j < nf) pj = p[j], Vj = volume_[j];
         else
         {
+            if (!haveCorrected) corrected = correctedGradient(kernel, i), haveCorrected = true;
             const Vector<Dim>& n = wallNormal[j - nf];
             const Vector<Dim> tangential = corrected - corrected.dot(n) * n;
             const double k = porous ? kappa_[i] : 1.0;  // porous: kappa dp/dn stops u*.n

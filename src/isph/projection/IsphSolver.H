@@ -67,8 +67,9 @@ private:
     template<class Kernel> void pinFloatingClusters(const Kernel& kernel, std::vector<scalar>& surface);
     Domain<Dim> searchDomain() const;
     template<class Kernel>
-    Vector<Dim> conservativeGradient(const Kernel& kernel, std::size_t i, const Vector<Dim>& corrected, double dt,
-                                     const std::vector<Vector<Dim>>& wallNormal, bool porous) const;
+    Vector<Dim> conservativeGradient(const Kernel& kernel, std::size_t i, double dt, const std::vector<Vector<Dim>>& wallNormal,
+                                     bool porous) const;
+    template<class Kernel> Vector<Dim> correctedGradient(const Kernel& kernel, std::size_t i) const;
     void findNearestWalls();
 
     ParticleSet<Dim>& fluid_;
