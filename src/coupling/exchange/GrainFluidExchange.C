@@ -30,11 +30,11 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     porosity_.assign(ng, 1.0);
     if (ng == 0 || nf == 0) return;
 
-    // Grains query the water within h_c.
-    all_ = water.position();
-    // The cells span the water; grains beyond it find no neighbours (the list clamps queries).
-    cells_.build(all_, couplingLength_, enclosingDomain(all_, couplingLength_));
-    buildPairList(grains.position(), all_, cells_, couplingLength_, false, pairs_);
+    // Grains query the water within h_c. The cells span the water; grains beyond it find no
+    // neighbours (the list clamps queries).
+    const auto& xw = water.position();
+    cells_.build(xw, couplingLength_, enclosingDomain(xw, couplingLength_));
+    buildPairList(grains.position(), xw, cells_, couplingLength_, false, pairs_);
     weights_.assign(pairs_.nPairs(), 0.0);
 
     const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
@@ -45,7 +45,8 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     const auto* eps = porous ? &water.template field<scalar>("porosity") : nullptr;
     const auto& d = grains.template field<scalar>("d");
     const auto& v = grains.template field<Vector<Dim>>("U");
-    const auto volume = [&](std::size_t a) { return m[a] / ((eps ? (*eps)[a] : 1.0) * rho_); };
+    volume_.resize(nf);  // the water's mixture volumes, once per particle
+    for (std::size_t a = 0; a < nf; ++a) volume_[a] = m[a] / ((eps ? (*eps)[a] : 1.0) * rho_);
 #pragma omp parallel for schedule(static) if (ng > 8192)
     for (long li = 0; li < long(ng); ++li)
     {
@@ -56,7 +57,7 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
         {
             const std::size_t a = pairs_.neighbours[q];
-            const double w = volume(a) * kernel.W((xi - all_[a]).norm());
+            const double w = volume_[a] * kernel.W((xi - xw[a]).norm());
             weights_[q] = w;
             S += w;
             velocity += w * u[a];
@@ -75,7 +76,7 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         {
             const std::size_t a = pairs_.neighbours[q];
             Eigen::Matrix<double, Dim + 1, 1> basis;
-            basis << 1.0, all_[a] - xi;
+            basis << 1.0, xw[a] - xi;
             normal += weights_[q] * basis * basis.transpose();
             rhs += weights_[q] * p[a] * basis;
         }

@@ -56,7 +56,7 @@ private:
     double couplingLength_, rho_;
     const DragModel& drag_;
     PressureForces<Dim> forces_;
-    std::vector<Vector<Dim>> all_;
+    std::vector<double> volume_;     // the water's mixture volumes m / (eps rho)
     CellList<Dim> cells_;
     PairList pairs_;                 // grains -> water
     std::vector<double> wetted_, porosity_;

@@ -34,27 +34,30 @@ void GrainPorosity<Dim>::compute(const ParticleSet<Dim>& water, const ParticleSe
     buildPairList(water.position(), all_, cells_, couplingLength_, true, pairs_);
 
     const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
+    // Per particle once: the water's mixture volume, the grains' solid volume.
     const auto& mass = water.template field<scalar>("mass");
     const auto& d = grains.template field<scalar>("d");
+    volume_.resize(nf + ng);
+    for (std::size_t a = 0; a < nf; ++a) volume_[a] = mass[a] / (eps[a] * rho);
+    for (std::size_t i = 0; i < ng; ++i) volume_[nf + i] = solidVolume<Dim>(d[i]);
     // A kernel less than a quarter filled (a splash, a corner) is not scaled further.
     const double minFilled = 0.25;
-    std::vector<double> next(nf);
+    next_.resize(nf);
 #pragma omp parallel for schedule(static) if (nf > 8192)
     for (long la = 0; la < long(nf); ++la)
     {
         const std::size_t a = std::size_t(la);
-        double solid = 0, filled = mass[a] / (eps[a] * rho) * kernel.W(0);
+        double solid = 0, filled = volume_[a] * kernel.W(0);
         for (std::size_t q = pairs_.begin(a); q < pairs_.end(a); ++q)
         {
             const unsigned j = pairs_.neighbours[q];
             const double W = kernel.W((water.position()[a] - all_[j]).norm());
-            if (j < nf) filled += mass[j] / (eps[j] * rho) * W;
-            else solid += solidVolume<Dim>(d[j - nf]) * W;
+            (j < nf ? filled : solid) += volume_[j] * W;
         }
         const double shepard = std::clamp(filled, minFilled, 1.0);
-        next[a] = std::max(minPorosity_, 1 - solid / shepard);
+        next_[a] = std::max(minPorosity_, 1 - solid / shepard);
     }
-    eps.swap(next);
+    eps.swap(next_);
 }
 
 template class GrainPorosity<2>;

@@ -34,6 +34,7 @@ public:
 private:
     double couplingLength_, minPorosity_;
     std::vector<Vector<Dim>> all_;
+    std::vector<double> volume_, next_;  // per particle: mixture (water) or solid (grain) volume
     CellList<Dim> cells_;
     PairList pairs_;
 };
