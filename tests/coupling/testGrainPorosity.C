@@ -67,7 +67,7 @@ std::vector<double> porosity(const ParticleSet<Dim>& water, const ParticleSet<Di
 {
     GrainPorosity<Dim> model(3 * d, 0.1);
     std::vector<double> eps(water.size(), 1.0);
-    model.compute(water, grains, rho, eps);
+    model.fromLattice(water, grains, rho, eps);
     return eps;
 }
 
@@ -150,4 +150,66 @@ TEST(GrainPorosity, ClearWaterAndTheFloor)
     const std::vector<Vector2> heap(200, Vector2(0.015, 0.015));
     const std::vector<double> eps = porosity<2>(water, grainSet<2>(heap));
     EXPECT_EQ(*std::min_element(eps.begin(), eps.end()), 0.1);
+}
+
+// During a run the water carries eps rho V (its masses scaled when the pores were filled) and
+// eps = w / (w + s) depends on positions and masses only. On the filled lattice it must give back
+// the lattice's porosity in the bed's interior (bound 1%: the two forms agree where the kernel is
+// full, w + s = 1 to the lattice sum's accuracy), and computing it again must change nothing
+// (no iteration between steps: the form that divided by the last step's mixture volumes
+// flipped between steps and diverged below eps = 0.5).
+TEST(GrainPorosity, RunningFormKeepsTheFilledPorosity)
+{
+    const double L = 0.1;
+    ParticleSet<2> water = waterLattice<2>(Vector2(0, 0), Vector2(L, L));
+    const ParticleSet<2> grains = grainSet<2>(hexagonalPack(L, L));
+    GrainPorosity<2> model(3 * d, 0.1);
+    std::vector<double> lattice;
+    model.fromLattice(water, grains, rho, lattice);
+    auto& m = water.field<scalar>("mass");
+    for (std::size_t a = 0; a < water.size(); ++a) m[a] *= lattice[a];
+    std::vector<double> first, second;
+    model.compute(water, grains, rho, first);
+    model.compute(water, grains, rho, second);
+    double worst = 0;
+    for (std::size_t a = 0; a < water.size(); ++a)
+    {
+        ASSERT_EQ(first[a], second[a]);
+        const Vector2& x = water.position()[a];
+        if (x.minCoeff() > 3 * d && x.maxCoeff() < L - 3 * d) worst = std::max(worst, std::abs(first[a] / lattice[a] - 1));
+    }
+    std::cout << "running form against the lattice form, interior: worst " << 100 * worst << "%\n";
+    EXPECT_LT(worst, 0.01);
+}
+
+// d eps/dt from the grains' velocities against a central difference of eps with the grains moved
+// by +-v dt (v differing per grain, dt = 1e-6 s: the difference's truncation error is ~1e-10 of
+// the rate): agreement to 1e-5 of the largest rate.
+TEST(GrainPorosity, RateMatchesTheMovingGrains)
+{
+    const double L = 0.05;
+    ParticleSet<2> water = waterLattice<2>(Vector2(0, 0), Vector2(L, L));
+    std::vector<Vector2> x = hexagonalPack(L, 0.5 * L);
+    ParticleSet<2> grains = grainSet<2>(x);
+    auto& v = grains.addField<Vector2>("U");
+    for (std::size_t i = 0; i < x.size(); ++i) v[i] = Vector2(0.3 * std::sin(40 * x[i].y()), -0.2 + 0.1 * std::cos(60 * x[i].x()));
+    auto& m = water.field<scalar>("mass");
+    for (auto& mi : m) mi *= 0.7;  // water filling pores of any porosity
+    GrainPorosity<2> model(3 * d, 0.01);
+    std::vector<double> eps, rate, plus, minus;
+    model.compute(water, grains, rho, eps, &rate);
+    const double dt = 1e-6;
+    for (std::size_t i = 0; i < x.size(); ++i) grains.position()[i] = x[i] + dt * v[i];
+    model.compute(water, grains, rho, plus);
+    for (std::size_t i = 0; i < x.size(); ++i) grains.position()[i] = x[i] - dt * v[i];
+    model.compute(water, grains, rho, minus);
+    double largest = 0, worst = 0;
+    for (std::size_t a = 0; a < water.size(); ++a)
+    {
+        largest = std::max(largest, std::abs(rate[a]));
+        worst = std::max(worst, std::abs(rate[a] - (plus[a] - minus[a]) / (2 * dt)));
+    }
+    std::cout << "d eps/dt: largest " << largest << " 1/s, worst difference " << worst << " 1/s\n";
+    EXPECT_GT(largest, 1.0);
+    EXPECT_LT(worst, 1e-5 * largest);
 }

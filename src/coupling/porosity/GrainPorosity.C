@@ -20,11 +20,12 @@ GrainPorosity<Dim>::GrainPorosity(double couplingLength, double minPorosity)
 }
 
 template<int Dim>
-void GrainPorosity<Dim>::compute(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, double rho,
-                                 std::vector<double>& eps)
+void GrainPorosity<Dim>::sums(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, double rho, bool withRate)
 {
     const std::size_t nf = water.size(), ng = grains.size();
-    eps.resize(nf, 1.0);
+    water_.resize(nf);
+    solid_.resize(nf);
+    solidRate_.assign(withRate ? nf : 0, 0.0);
     if (nf == 0) return;
     // One list of water and grains; the water queries it within h_c.
     all_.resize(nf + ng);
@@ -34,30 +35,57 @@ void GrainPorosity<Dim>::compute(const ParticleSet<Dim>& water, const ParticleSe
     buildPairList(water.position(), all_, cells_, couplingLength_, true, pairs_);
 
     const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
-    // Per particle once: the water's mixture volume, the grains' solid volume.
+    // Per particle once: the water's own volume, the grains' solid volume.
     const auto& mass = water.template field<scalar>("mass");
     const auto& d = grains.template field<scalar>("d");
+    const auto* v = withRate ? &grains.template field<Vector<Dim>>("U") : nullptr;
     volume_.resize(nf + ng);
-    for (std::size_t a = 0; a < nf; ++a) volume_[a] = mass[a] / (eps[a] * rho);
+    for (std::size_t a = 0; a < nf; ++a) volume_[a] = mass[a] / rho;
     for (std::size_t i = 0; i < ng; ++i) volume_[nf + i] = solidVolume<Dim>(d[i]);
-    // A kernel less than a quarter filled (a splash, a corner) is not scaled further.
-    const double minFilled = 0.25;
-    next_.resize(nf);
 #pragma omp parallel for schedule(static) if (nf > 8192)
     for (long la = 0; la < long(nf); ++la)
     {
         const std::size_t a = std::size_t(la);
-        double solid = 0, filled = volume_[a] * kernel.W(0);
+        double w = volume_[a] * kernel.W(0), s = 0, rate = 0;
         for (std::size_t q = pairs_.begin(a); q < pairs_.end(a); ++q)
         {
             const unsigned j = pairs_.neighbours[q];
-            const double W = kernel.W((water.position()[a] - all_[j]).norm());
-            (j < nf ? filled : solid) += volume_[j] * W;
+            const Vector<Dim> r = water.position()[a] - all_[j];
+            const double rn = r.norm();
+            (j < nf ? w : s) += volume_[j] * kernel.W(rn);
+            if (v && j >= nf && rn > 0) rate += volume_[j] * kernel.dWdr(rn) / rn * r.dot((*v)[j - nf]);
         }
-        const double shepard = std::clamp(filled, minFilled, 1.0);
-        next_[a] = std::max(minPorosity_, 1 - solid / shepard);
+        water_[a] = w;
+        solid_[a] = s;
+        if (v) solidRate_[a] = rate;
     }
-    eps.swap(next_);
+}
+
+template<int Dim>
+void GrainPorosity<Dim>::compute(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, double rho,
+                                 std::vector<double>& eps, std::vector<double>* rate)
+{
+    const std::size_t nf = water.size();
+    sums(water, grains, rho, rate != nullptr);
+    eps.resize(nf);
+    if (rate) rate->assign(nf, 0.0);
+    for (std::size_t a = 0; a < nf; ++a)
+    {
+        const double mixture = water_[a] + solid_[a], share = water_[a] / mixture;
+        eps[a] = std::max(minPorosity_, share);
+        if (rate && share > minPorosity_) (*rate)[a] = water_[a] * solidRate_[a] / (mixture * mixture);
+    }
+}
+
+template<int Dim>
+void GrainPorosity<Dim>::fromLattice(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, double rho,
+                                     std::vector<double>& eps)
+{
+    const std::size_t nf = water.size();
+    sums(water, grains, rho, false);
+    eps.resize(nf);
+    const double minFilled = 0.25;  // a kernel less than a quarter filled (a splash, a corner) is not scaled further
+    for (std::size_t a = 0; a < nf; ++a) eps[a] = std::max(minPorosity_, 1 - solid_[a] / std::clamp(water_[a], minFilled, 1.0));
 }
 
 template class GrainPorosity<2>;

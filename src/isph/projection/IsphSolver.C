@@ -136,11 +136,14 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     static const std::vector<scalar> noScalar;
     static const std::vector<Vector<Dim>> noVector;
     const auto& eps = porous ? fluid_.template field<scalar>("porosity") : noScalar;
-    const auto& cr = porous ? fluid_.template field<scalar>("addedMass") : noScalar;
-    const auto& nuFactor = porous ? fluid_.template field<scalar>("viscosityFactor") : noScalar;
-    const auto& resA = porous ? fluid_.template field<scalar>("resistanceLinear") : noScalar;
-    const auto& resB = porous ? fluid_.template field<scalar>("resistanceQuadratic") : noScalar;
-    const auto& grainU = porous ? fluid_.template field<Vector<Dim>>("grainVelocity") : noVector;
+    // Optional porous fields: a fixed medium has them all; porosity from moving grains only eps
+    // (c_r = 1, nu_E = nu, no resistance: the grains' drag comes back as the coupling acceleration).
+    const auto optional = [&](const char* name) { return porous && fluid_.hasField(name) ? &fluid_.template field<scalar>(name) : nullptr; };
+    const std::vector<scalar>* cr = optional("addedMass");
+    const std::vector<scalar>* nuFactor = optional("viscosityFactor");
+    const std::vector<scalar>* resA = optional("resistanceLinear");
+    const std::vector<scalar>* resB = optional("resistanceQuadratic");
+    const auto& grainU = resA ? fluid_.template field<Vector<Dim>>("grainVelocity") : noVector;
     // Each particle carries a constant mass of water; in a porous zone that water fills only eps
     // of the volume it stands for, V_i = m_i / (eps_i rho0), so the particles spread out there
     // (DESIGN.md: they move with the pore velocity and carry the apparent density eps rho0).
@@ -164,8 +167,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
-            const double bodyFactor = porous ? 1.0 / cr[i] : 1.0, viscousFactor = porous ? nuFactor[i] / cr[i] : 1.0;
-            Vector<Dim> a = bodyFactor * g;
+            const double bodyFactor = cr ? 1.0 / (*cr)[i] : 1.0, viscousFactor = (nuFactor ? (*nuFactor)[i] : 1.0) * bodyFactor;
+            Vector<Dim> a = bodyFactor * (couplingAcceleration_ ? Vector<Dim>(g + (*couplingAcceleration_)[i]) : g);
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
             {
                 const unsigned j = pairs_.neighbours[q];
@@ -196,9 +199,9 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             // D = 1 + dt eps K / c_r. The pressure gradient enters with the same 1/(c_r D) (kappa
             // below), so a steady flow balances K eps u = g - grad p / rho exactly (Darcy-Forchheimer
             // in the superficial velocity), and dt K may exceed 1 (sand at the flow's CFL step).
-            const double K = resA[i] + resB[i] * eps[i] * (u[i] - grainU[i]).norm();
+            const double K = resA ? (*resA)[i] + (*resB)[i] * eps[i] * (u[i] - grainU[i]).norm() : 0.0;
             const double decay = bodyFactor * eps[i] * K, D = 1 + dt * decay;
-            uStar_[i] = (u[i] + dt * a + dt * decay * grainU[i]) / D;
+            uStar_[i] = (u[i] + dt * a + (resA ? Vector<Dim>(dt * decay * grainU[i]) : Vector<Dim>::Zero())) / D;
             kappa_[i] = bodyFactor / D;
             fastestDecay = std::max(fastestDecay, decay);
         }
@@ -301,6 +304,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             }
             if (diagonal <= 0) diagonal = 1;  // isolated from other water: keep the row regular
             triplets_.emplace_back(ri, ri, diagonal);
+            // Moving grains: div(eps u) = -d eps/dt (water leaves where grains gather).
+            if (porosityRate_) divergence += (*porosityRate_)[i];
             const double source = divergence / dt + (porous ? eps[i] : 1.0) * alpha * (1 - densityRatio_[i]) / (dt * dt);
             rhs_[ri] = -rho0 * source + wallFlux;
             pressure_[ri] = p[i];

@@ -5,12 +5,14 @@
 //                 (Akbari's unified equation; the particles move with the pore velocity u, carry
 //                 a constant water mass m and stand for the volume m / (eps rho0))
 //                 u* = (u + dt g/c_r + dt (nu_E/c_r) lap u + dt (eps K/c_r) v_s) / D,
-//                 D = 1 + dt eps K/c_r, K = a + b eps |u - v_s| (point-implicit resistance)
+//                 D = 1 + dt eps K/c_r, K = a + b eps |u - v_s| (point-implicit resistance);
+//                 c_r, nu_E and the resistance are optional fields (1, nu, 0 without them: the
+//                 porosity from moving grains, whose drag arrives as a coupling acceleration)
 //  2. free surface: apparent density below freeSurfaceThreshold * eps rho0 -> Dirichlet p = 0
 //  3. pressure    lap p / rho0 = div u* / dt + alpha (1 - rho*/(eps rho0)) / dt^2  (alpha: densityRelaxation)
 //                 (porous zones: div(eps kappa grad p) / rho0 = div(eps u*) / dt + eps alpha (...),
-//                 kappa = 1 / (c_r D): the water's continuity div(eps u) = 0, so that water entering
-//                 a lower porosity expands)
+//                 kappa = 1 / (c_r D): the water's continuity div(eps u) = -d eps/dt, so that water
+//                 entering a lower porosity expands, and water is pushed out where grains gather)
 //                 walls enter as the projection's Neumann condition dp/dn = rho0/dt (u* - u_w).n
 //                 through ghost pressures, so the matrix stays symmetric positive definite and a
 //                 hydrostatic state is an exact discrete solution
@@ -60,6 +62,15 @@ public:
     double resistanceRate() const { return resistanceRate_; }
     // Bound of nu_E / (c_r nu) for the viscous step limit (1 in clear water).
     void setMaxViscosityFactor(double f) { maxViscosityFactor_ = f; }
+    // SPH-DEM coupling, per water particle (null: none): an acceleration [m/s^2] in the predictor
+    // (the reaction of the grains' drag) and the porosity's rate of change d eps/dt [1/s] at the
+    // particle, which enters the continuity as div(eps u) = -d eps/dt. Kept by pointer; the
+    // caller refreshes them before each step.
+    void setCouplingTerms(const std::vector<Vector<Dim>>* acceleration, const std::vector<double>* porosityRate)
+    {
+        couplingAcceleration_ = acceleration;
+        porosityRate_ = porosityRate;
+    }
 
 private:
     template<class Kernel> void stepWith(const Kernel& kernel, double dt);
@@ -83,6 +94,8 @@ private:
     double maxSpeed_ = 0, maxAcceleration_ = 0, waveSpeed_ = 0, resistanceRate_ = 0, maxViscosityFactor_ = 1;
     std::size_t nSurface_ = 0;
     SolverPerformance lastSolve_;
+    const std::vector<Vector<Dim>>* couplingAcceleration_ = nullptr;
+    const std::vector<double>* porosityRate_ = nullptr;
 
     // Work arrays kept between steps (no allocation once sizes settle).
     std::vector<Vector<Dim>> all_, uStar_, xOld_, shift_;
