@@ -4,6 +4,7 @@ sphdem_library(coupling
         porosity/GrainPorosity.C
         exchange/GrainFluidExchange.C
         CouplingSettings.C
+        step/SphDemCoupling.C
     DEPENDS
         porosityModels
         dem

@@ -1,6 +1,7 @@
 #include "CouplingSettings.H"
 
 #include "error/FatalError.H"
+#include "runTimeSelection/RunTimeSelection.H"
 
 namespace sphdem
 {
@@ -13,12 +14,13 @@ CouplingSettings CouplingSettings::read(const std::filesystem::path& caseDir)
 CouplingSettings CouplingSettings::parse(Dictionary dict)
 {
     CouplingSettings s;
-    dict.warnUnknownKeys({"dragModel", "couplingLength", "minPorosity", "forces"});
+    dict.warnUnknownKeys({"FoamFile", "dragModel", "couplingLength", "minPorosity", "coupling", "forces"});
     dict.get<std::string>("dragModel");  // required: the selection itself is made with the water's properties
     s.couplingLengthRatio = dict.getCheckedOrDefault<double>("couplingLength", s.couplingLengthRatio, [](double v) { return v >= 2; },
                                                              "a coupling length >= 2 grain diameters (a kernel must hold tens of grains)");
     s.minPorosity = dict.getCheckedOrDefault<double>("minPorosity", s.minPorosity, [](double v) { return v > 0 && v < 1; },
                                                      "a porosity floor in (0, 1)");
+    s.twoWay = selectNamedOrDefault<bool>(dict, "coupling", {{"twoWay", true}, {"oneWay", false}}, "coupling", true);
     if (const Dictionary* forces = dict.findDict("forces"))
     {
         forces->warnUnknownKeys({"pressureGradient", "buoyancy"});

@@ -4,6 +4,9 @@
 //     couplingLength  3;          // h_c, the kernel support of porosity and exchange, in largest
 //                                 // grain diameters (>= 2: a kernel must hold tens of grains)
 //     minPorosity     0.2;        // floor of the porosity from grains
+//     coupling        twoWay;     // twoWay | oneWay: the water feels nothing of the grains (no
+//                                 // porosity, no reaction): dilute grains, and the single-grain
+//                                 // verification, whose ODE assumes undisturbed water
 //     forces
 //     {
 //         pressureGradient yes;   // -V_s grad p: buoyancy and seepage pressure (the default)
@@ -26,6 +29,7 @@ struct CouplingSettings
     double minPorosity = 0.2;
     bool pressureGradientForce = true;
     bool archimedesBuoyancy = false;
+    bool twoWay = true;
 
     static CouplingSettings read(const std::filesystem::path& caseDir);
     static CouplingSettings parse(Dictionary dict);

@@ -1,1 +1,1 @@
-sphdem_application(isphDem SOURCES isphDem.C DEPENDS isph dem porosityModels)
+sphdem_application(isphDem SOURCES isphDem.C DEPENDS isph dem porosityModels coupling)

@@ -1,7 +1,8 @@
 // isphDem: the sphdem solver. It reads the particle sets of the start time and builds only what
 // the case contains: water and walls -> the stabilized ISPH solver (with a fixed porous medium
-// if constant/porosityProperties exists); grains -> the DEM solver, sub-stepped inside each time
-// step. (The SPH-DEM coupling joins as its library lands.) OpenFOAM-like log; wall time per phase at the end.
+// if constant/porosityProperties and constant/porosityField exist); grains -> the DEM solver,
+// sub-stepped inside each time step; water and grains -> both, coupled by the transmissive drag
+// model (constant/couplingProperties). OpenFOAM-like log; wall time per phase at the end.
 
 #include "dictionary/Dictionary.H"
 #include "error/FatalError.H"
@@ -11,6 +12,7 @@
 #include "case/CaseSettings.H"
 #include "projection/IsphSolver.H"
 #include "PorousMedium.H"
+#include "step/SphDemCoupling.H"
 #include "solver/DemSolver.H"
 #include "time/Time.H"
 
@@ -77,9 +79,12 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     ParticleSet<Dim>* water = onlySet(sets, ParticleKind::fluid, time);
     ParticleSet<Dim>* grains = onlySet(sets, ParticleKind::grain, time);
     if (!water && !grains) throw FatalError(time.timePath().string(), 0, "no water and no grain set: nothing to solve");
-    if (water && grains)
-        throw FatalError(time.timePath().string(), 0, "sets '" + water->name() + "' (water) and '" + grains->name()
-                         + "' (grains): water and grains together need the SPH-DEM coupling, which this build does not have yet");
+    const bool coupled = water && grains;
+    if (coupled && fs::exists(caseDir / "constant" / "porosityField"))
+        throw FatalError((caseDir / "constant" / "porosityField").string(), 0,
+                         "a fixed porous medium and moving grains in one case are not supported: the porosity comes "
+                         "from the grains (remove constant/porosityField; constant/porosityProperties may stay for "
+                         "the transmissive drag's closure)");
 
     // Only what the case contains is built: water -> ISPH (walls as its boundary); grains -> DEM
     // (walls from constant/demProperties).
@@ -87,12 +92,23 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     std::unique_ptr<IsphSolver<Dim>> isph;
     IsphSettings<Dim> isphSettings;
     std::unique_ptr<PorousMedium<Dim>> medium;
+    std::unique_ptr<SphDemCoupling<Dim>> coupling;
     if (water)
     {
         isphSettings = IsphSettings<Dim>::read(caseDir);
         // The porosity stored with the water matches its stored masses (the solver takes the
-        // particle volume from both); the medium is sampled anew before each step.
-        medium = PorousMedium<Dim>::read(caseDir);
+        // particle volume from both); the medium (or the grains) set it anew before each step.
+        if (!coupled) medium = PorousMedium<Dim>::read(caseDir);
+        else
+        {
+            coupling = std::make_unique<SphDemCoupling<Dim>>(caseDir, *grains, isphSettings.rho0, isphSettings.nu,
+                                                             isphSettings.gravity, timers);
+            std::cout << '\n' << coupling->summary() << '\n';
+            // A restart has the porosity (and the masses that go with it) from the run before.
+            if (coupling->twoWay() && !water->hasField("porosity"))
+                std::cout << "Water inside the grain bed: " << coupling->fillPores(*water, *grains)
+                          << " particles hold eps rho V of water (masses scaled by the grains' porosity)\n";
+        }
         const Dictionary fvSolution = Dictionary::read(caseDir / "system" / "fvSolution");
         isph = std::make_unique<IsphSolver<Dim>>(*water, walls.empty() ? nullptr : &wallSet, isphSettings,
                                                  PressureSolver::New(fvSolution, "p"), timers);
@@ -127,6 +143,12 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         if (isph) std::cout << "Courant Number max: " << isph->courantNumber(time.deltaT()) << "  deltaT = " << time.deltaT() << '\n';
         else std::cout << "deltaT = " << time.deltaT() << '\n';
         std::cout << "Time = " << time.timeName() << "\n\n";
+        if (coupling)
+        {
+            coupling->advance(*water, *dem, time.deltaT());
+            if (coupling->twoWay()) isph->setCouplingTerms(&coupling->waterAcceleration(), &coupling->porosityRate());
+            std::cout << coupling->stepReport() << '\n';
+        }
         if (isph)
         {
             if (medium) isph->setMaxViscosityFactor(medium->apply(*water, isphSettings.nu));
@@ -140,8 +162,11 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         }
         if (dem)
         {
-            dem->sortByCell();
-            dem->advance(time.deltaT());
+            if (!coupling)
+            {
+                dem->sortByCell();
+                dem->advance(time.deltaT());
+            }
             std::cout << "DEM: " << dem->subStepsLastAdvance() << " sub-steps of " << dem->lastSubStep() << " s, "
                       << dem->nGrainContacts() << " grain and " << dem->nWallContacts() << " wall contacts, max overlap "
                       << 100 * dem->maxOverlapRatio() << "% of d, max |U| = " << dem->maxSpeed()
@@ -161,7 +186,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         }
         time.printExecutionTime(std::cout);
         if (!isph) continue;  // grains only: the outer step stays as controlDict says, DEM sub-steps inside
-        const double stable = isph->stableDeltaT(time.maxCo());
+        const double stable = std::min(isph->stableDeltaT(time.maxCo()), coupling ? coupling->stableDeltaT() : 1e300);
         // A step a million times below the requested one means the flow has blown up: stop
         // cleanly instead of crawling on towards NaN.
         if (stable < 1e-6 * initialDeltaT)
@@ -170,7 +195,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         if (!time.adjustTimeStep() && stable < time.deltaT() && !warnedStep)
         {
             warning("deltaT " + std::to_string(time.deltaT()) + " s exceeds the stable step " + std::to_string(stable)
-                    + " s (CFL, viscous and acceleration limits): using the stable step");
+                    + " s (CFL, viscous, acceleration and drag limits): using the stable step");
             warnedStep = true;
         }
         time.setDeltaT(stable);

@@ -97,11 +97,12 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
 }
 
 template<int Dim>
-void GrainFluidExchange<Dim>::spreadReaction(const ParticleSet<Dim>& water, const GrainLoads<Dim>& loads,
-                                             std::vector<Vector<Dim>>& acceleration) const
+double GrainFluidExchange<Dim>::spreadReaction(const ParticleSet<Dim>& water, const GrainLoads<Dim>& loads,
+                                               std::vector<Vector<Dim>>& acceleration)
 {
     const auto& m = water.template field<scalar>("mass");
     acceleration.resize(water.size(), Vector<Dim>::Zero());
+    dragRate_.assign(water.size(), 0.0);
     // Serial over the grains, each scattering into its water neighbours (no atomics; the
     // weights of a grain sum to one, so the water receives exactly the opposite of the drag).
     for (std::size_t i = 0; i < loads.meanDrag.size() && i < thickness_.size(); ++i)
@@ -109,12 +110,15 @@ void GrainFluidExchange<Dim>::spreadReaction(const ParticleSet<Dim>& water, cons
         if (wetted_[i] <= 0) continue;
         // In 2D the water is per unit depth and a grain a sphere in a slab d thick.
         const Vector<Dim> reaction = -loads.meanDrag[i] / thickness_[i];
+        const double beta = loads.dragCoefficient.empty() ? 0.0 : loads.dragCoefficient[i] / thickness_[i];
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
         {
             const std::size_t a = pairs_.neighbours[q];
             acceleration[a] += weights_[q] * reaction / m[a];
+            dragRate_[a] += weights_[q] * beta / m[a];
         }
     }
+    return dragRate_.empty() ? 0.0 : *std::max_element(dragRate_.begin(), dragRate_.end());
 }
 
 template class GrainFluidExchange<2>;

@@ -45,9 +45,11 @@ public:
     void interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads);
 
     // Force per unit water mass on each water particle [m/s^2] from the grains' drag
-    // (loads.meanDrag after the DEM advance), added to `acceleration`.
-    void spreadReaction(const ParticleSet<Dim>& water, const GrainLoads<Dim>& loads,
-                        std::vector<Vector<Dim>>& acceleration) const;
+    // (loads.meanDrag after the DEM advance), added to `acceleration`. Returns the fastest rate
+    // at which that reaction relaxes a water particle's velocity, max_a sum_i w_ia beta_i / m_a
+    // [1/s]: the reaction is explicit on the water, so its step must stay below about 1 / rate.
+    double spreadReaction(const ParticleSet<Dim>& water, const GrainLoads<Dim>& loads,
+                          std::vector<Vector<Dim>>& acceleration);
 
     const std::vector<double>& wettedFraction() const { return wetted_; }
     const std::vector<double>& porosityAtGrains() const { return porosity_; }
@@ -62,6 +64,7 @@ private:
     std::vector<double> wetted_, porosity_;
     std::vector<double> weights_;    // per grain-water pair: V_a W_ia / S_i
     std::vector<double> thickness_;  // 2D: the slab thickness d of each grain (1 in 3D)
+    std::vector<double> dragRate_;   // per water particle: sum_i w_ia beta_i / m_a
 };
 
 extern template class GrainFluidExchange<2>;

@@ -1,0 +1,125 @@
+#include "SphDemCoupling.H"
+
+#include "error/FatalError.H"
+
+#include <algorithm>
+#include <sstream>
+
+namespace sphdem
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+template<int Dim>
+double largestDiameter(const ParticleSet<Dim>& grains)
+{
+    const auto& d = grains.template field<scalar>("d");
+    return d.empty() ? 0.0 : *std::max_element(d.begin(), d.end());
+}
+
+std::unique_ptr<DragModel> readDrag(const fs::path& caseDir, const CouplingSettings& s, double rho, double nu)
+{
+    const fs::path porosityFile = caseDir / "constant" / "porosityProperties";
+    const Dictionary porosity = fs::exists(porosityFile) ? Dictionary::read(porosityFile) : Dictionary();
+    return DragModel::New(s.dict, fs::exists(porosityFile) ? &porosity : nullptr, rho, nu);
+}
+
+template<int Dim>
+PressureForces<Dim> pressureForces(const CouplingSettings& s, const Vector<Dim>& gravity)
+{
+    PressureForces<Dim> f;
+    f.pressureGradient = s.pressureGradientForce;
+    f.buoyancy = s.archimedesBuoyancy;
+    f.gravity = gravity;
+    return f;
+}
+}  // namespace
+
+template<int Dim>
+SphDemCoupling<Dim>::SphDemCoupling(const fs::path& caseDir, const ParticleSet<Dim>& grains, double rho, double nu,
+                                    const Vector<Dim>& gravity, PhaseTimers& timers)
+    : settings_(CouplingSettings::read(caseDir)), rho_(rho), drag_(readDrag(caseDir, settings_, rho, nu)),
+      porosity_(settings_.couplingLengthRatio * largestDiameter<Dim>(grains), settings_.minPorosity),
+      exchange_(porosity_.couplingLength(), *drag_, rho, pressureForces<Dim>(settings_, gravity)), timers_(timers),
+      tPorosity_(timers.phase("porosity")), tExchange_(timers.phase("coupling exchange"))
+{
+    if (!(porosity_.couplingLength() > 0))
+        throw FatalError((caseDir / "constant" / "couplingProperties").string(), 0,
+                         "the grain set has no grains of positive diameter to set the coupling length from");
+}
+
+template<int Dim>
+std::size_t SphDemCoupling<Dim>::fillPores(ParticleSet<Dim>& water, const ParticleSet<Dim>& grains)
+{
+    auto& eps = water.template addField<scalar>("porosity", 1.0);
+    porosity_.fromLattice(water, grains, rho_, eps);
+    auto& m = water.template field<scalar>("mass");
+    std::size_t inside = 0;
+    for (std::size_t a = 0; a < water.size(); ++a)
+    {
+        m[a] *= eps[a];
+        if (eps[a] < 1) ++inside;
+    }
+    return inside;
+}
+
+template<int Dim>
+void SphDemCoupling<Dim>::advance(ParticleSet<Dim>& water, DemSolver<Dim>& dem, double dt)
+{
+    const ParticleSet<Dim>& grains = dem.grains();
+    dem.sortByCell();  // before the loads: they are indexed by the grains' order
+    if (settings_.twoWay)
+    {
+        PhaseTimers::Scope s(timers_, tPorosity_);
+        auto& eps = water.template field<scalar>("porosity");
+        porosity_.compute(water, grains, rho_, eps, &porosityRate_);
+        minPorosity_ = eps.empty() ? 1.0 : *std::min_element(eps.begin(), eps.end());
+    }
+    {
+        PhaseTimers::Scope s(timers_, tExchange_);
+        exchange_.interpolate(water, grains, loads_);
+    }
+    dem.advance(dt, &loads_);
+    {
+        PhaseTimers::Scope s(timers_, tExchange_);
+        acceleration_.assign(water.size(), Vector<Dim>::Zero());
+        if (settings_.twoWay) dragRate_ = exchange_.spreadReaction(water, loads_, acceleration_);
+        const auto& wetted = exchange_.wettedFraction();
+        nWetted_ = std::size_t(std::count_if(wetted.begin(), wetted.end(), [](double t) { return t > 0; }));
+        nGrains_ = wetted.size();
+    }
+    dem.removeLostGrains();  // after the loads are used: removal renumbers the grains
+}
+
+template<int Dim>
+double SphDemCoupling<Dim>::stableDeltaT() const
+{
+    // Explicit Euler on du/dt = -rate (u - v) is stable below 2 / rate and accurate below 1 / rate.
+    return dragRate_ > 0 ? 1 / dragRate_ : std::numeric_limits<double>::max();
+}
+
+template<int Dim>
+std::string SphDemCoupling<Dim>::summary() const
+{
+    std::ostringstream os;
+    os << "SPH-DEM coupling (" << (settings_.twoWay ? "two-way" : "one-way: the water does not feel the grains") << "): drag " << drag_->name() << ", coupling length " << porosity_.couplingLength() << " m ("
+       << settings_.couplingLengthRatio << " d), porosity floor " << settings_.minPorosity << ", grain pressure force "
+       << (settings_.pressureGradientForce ? "-V_s grad p" : settings_.archimedesBuoyancy ? "Archimedes rho V_s g" : "none");
+    return os.str();
+}
+
+template<int Dim>
+std::string SphDemCoupling<Dim>::stepReport() const
+{
+    std::ostringstream os;
+    os << "Coupling: porosity min " << minPorosity_ << ", " << nWetted_ << " of " << nGrains_
+       << " grains wetted, water drag rate " << dragRate_ << " 1/s";
+    return os.str();
+}
+
+template class SphDemCoupling<2>;
+template class SphDemCoupling<3>;
+
+}  // namespace sphdem

@@ -1,0 +1,74 @@
+#pragma once
+// One coupled SPH-DEM step (DESIGN.md §2), driven by isphDem between the water's steps:
+//   1. porosity eps and its rate d eps/dt at the water particles, from the grains (GrainPorosity)
+//   2. water velocity, porosity and pressure gradient at the grains -> their loads
+//      (GrainFluidExchange: pressure force, drag coefficient scaled by the wetted fraction)
+//   3. the DEM sub-cycles over the water's step with the drag implicit per sub-step
+//   4. the drag averaged over those sub-cycles goes back to the water as an acceleration
+//      (weights summing to one: the water gets exactly the opposite of the grains' drag)
+// after which the ISPH step uses eps (particle volumes m / (eps rho), div(eps u) = -d eps/dt) and
+// the acceleration. The reaction is explicit on the water, so it bounds the water's step
+// (stableDeltaT); the grains' side is implicit and bounds nothing.
+// One-way coupling (coupling oneWay) does steps 2-3 only: the water keeps eps = 1 and no reaction.
+// constant/couplingProperties: CouplingSettings.H; transmissive drag also reads
+// constant/porosityProperties for its closure.
+
+#include "CouplingSettings.H"
+#include "drag/DragModel.H"
+#include "exchange/GrainFluidExchange.H"
+#include "porosity/GrainPorosity.H"
+#include "profiling/PhaseTimers.H"
+#include "solver/DemSolver.H"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace sphdem
+{
+
+template<int Dim>
+class SphDemCoupling
+{
+public:
+    // rho, nu: the water's; gravity for Archimedes' buoyancy (if chosen instead of -V_s grad p).
+    SphDemCoupling(const std::filesystem::path& caseDir, const ParticleSet<Dim>& grains, double rho, double nu,
+                   const Vector<Dim>& gravity, PhaseTimers& timers);
+
+    // A fresh start: water made where grains lie carries only eps rho V of water (the grains fill
+    // the rest, as setPorosity does for a fixed medium). Sets the water's porosity field and
+    // scales its masses by eps; returns the number of particles inside the bed (eps < 1).
+    std::size_t fillPores(ParticleSet<Dim>& water, const ParticleSet<Dim>& grains);
+
+    // Steps 1-4 over dt. Two-way, `water` must have a porosity field (fillPores, or a restart).
+    void advance(ParticleSet<Dim>& water, DemSolver<Dim>& dem, double dt);
+    bool twoWay() const { return settings_.twoWay; }
+
+    // For IsphSolver::setCouplingTerms: valid after advance, indexed like the water.
+    const std::vector<Vector<Dim>>& waterAcceleration() const { return acceleration_; }
+    const std::vector<double>& porosityRate() const { return porosityRate_; }
+
+    // The water's step limit from the explicit reaction: 1 / (fastest relaxation rate).
+    double stableDeltaT() const;
+    std::string summary() const;   // once, at the start
+    std::string stepReport() const;  // per step: porosity range, wetted grains, drag rate
+
+private:
+    CouplingSettings settings_;
+    double rho_;
+    std::unique_ptr<DragModel> drag_;
+    GrainPorosity<Dim> porosity_;
+    GrainFluidExchange<Dim> exchange_;
+    PhaseTimers& timers_;
+    std::size_t tPorosity_, tExchange_;
+    GrainLoads<Dim> loads_;
+    std::vector<Vector<Dim>> acceleration_;
+    std::vector<double> porosityRate_;
+    double dragRate_ = 0, minPorosity_ = 1;
+    std::size_t nWetted_ = 0, nGrains_ = 0;
+};
+
+extern template class SphDemCoupling<2>;
+extern template class SphDemCoupling<3>;
+
+}  // namespace sphdem
