@@ -2,3 +2,4 @@ sphdem_test(testDragModels SOURCES testDragModels.C DEPENDS coupling LABELS coup
 sphdem_test(testGrainPorosity SOURCES testGrainPorosity.C DEPENDS coupling LABELS coupling)
 sphdem_test(testGrainFluidExchange SOURCES testGrainFluidExchange.C DEPENDS coupling LABELS coupling)
 sphdem_test(testCouplingSettings SOURCES testCouplingSettings.C DEPENDS coupling LABELS coupling)
+sphdem_test(testCoupledMomentum SOURCES testCoupledMomentum.C DEPENDS coupling LABELS coupling)
