@@ -102,7 +102,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         else
         {
             coupling = std::make_unique<SphDemCoupling<Dim>>(caseDir, *grains, isphSettings.rho0, isphSettings.nu,
-                                                             isphSettings.gravity, timers);
+                                                             isphSettings.gravity, timers, isphSettings.meanPressureGradient);
             std::cout << '\n' << coupling->summary() << '\n';
             // A restart has the porosity (and the masses that go with it) from the run before.
             if (coupling->twoWay() && !water->hasField("porosity"))
@@ -143,6 +143,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         if (isph) std::cout << "Courant Number max: " << isph->courantNumber(time.deltaT()) << "  deltaT = " << time.deltaT() << '\n';
         else std::cout << "deltaT = " << time.deltaT() << '\n';
         std::cout << "Time = " << time.timeName() << "\n\n";
+        if (dem) dem->sortByCell(time.timeIndex());
         if (coupling)
         {
             coupling->advance(*water, *dem, time.deltaT());
@@ -162,11 +163,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         }
         if (dem)
         {
-            if (!coupling)
-            {
-                dem->sortByCell();
-                dem->advance(time.deltaT());
-            }
+            if (!coupling) dem->advance(time.deltaT());
             std::cout << "DEM: " << dem->subStepsLastAdvance() << " sub-steps of " << dem->lastSubStep() << " s, "
                       << dem->nGrainContacts() << " grain and " << dem->nWallContacts() << " wall contacts, max overlap "
                       << 100 * dem->maxOverlapRatio() << "% of d, max |U| = " << dem->maxSpeed()

@@ -47,7 +47,7 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     const auto& v = grains.template field<Vector<Dim>>("U");
     volume_.resize(nf);  // the water's mixture volumes, once per particle
     for (std::size_t a = 0; a < nf; ++a) volume_[a] = m[a] / ((eps ? (*eps)[a] : 1.0) * rho_);
-#pragma omp parallel for schedule(static) if (ng > 8192)
+#pragma omp parallel for schedule(static)
     for (long li = 0; li < long(ng); ++li)
     {
         const std::size_t i = std::size_t(li);
@@ -89,7 +89,7 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         const double theta = std::min(1.0, S), Vs = sphereVolume(d[i]);
         wetted_[i] = theta;
         porosity_[i] = porosity;
-        if (forces_.pressureGradient) loads.force[i] -= theta * Vs * gradP;
+        if (forces_.pressureGradient) loads.force[i] -= theta * Vs * (gradP + forces_.meanPressureGradient);
         if (forces_.buoyancy) loads.force[i] -= theta * rho_ * Vs * forces_.gravity;
         loads.fluidVelocity[i] = velocity;
         loads.dragCoefficient[i] = theta * drag_.coefficient({porosity, d[i], (velocity - v[i]).norm()});

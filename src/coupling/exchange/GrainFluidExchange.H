@@ -32,6 +32,8 @@ struct PressureForces
     bool pressureGradient = true;                 // -theta V_s grad p
     bool buoyancy = false;                        // -theta rho V_s g, Archimedes in still water
     Vector<Dim> gravity = Vector<Dim>::Zero();
+    // A periodic flow's mean pressure gradient, which the water's pressure field does not hold.
+    Vector<Dim> meanPressureGradient = Vector<Dim>::Zero();
 };
 
 template<int Dim>

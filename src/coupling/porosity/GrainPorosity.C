@@ -42,7 +42,7 @@ void GrainPorosity<Dim>::sums(const ParticleSet<Dim>& water, const ParticleSet<D
     volume_.resize(nf + ng);
     for (std::size_t a = 0; a < nf; ++a) volume_[a] = mass[a] / rho;
     for (std::size_t i = 0; i < ng; ++i) volume_[nf + i] = solidVolume<Dim>(d[i]);
-#pragma omp parallel for schedule(static) if (nf > 8192)
+#pragma omp parallel for schedule(static)
     for (long la = 0; la < long(nf); ++la)
     {
         const std::size_t a = std::size_t(la);

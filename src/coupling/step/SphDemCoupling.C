@@ -27,9 +27,10 @@ std::unique_ptr<DragModel> readDrag(const fs::path& caseDir, const CouplingSetti
 }
 
 template<int Dim>
-PressureForces<Dim> pressureForces(const CouplingSettings& s, const Vector<Dim>& gravity)
+PressureForces<Dim> pressureForces(const CouplingSettings& s, const Vector<Dim>& gravity, const Vector<Dim>& meanGradient)
 {
     PressureForces<Dim> f;
+    f.meanPressureGradient = meanGradient;
     f.pressureGradient = s.pressureGradientForce;
     f.buoyancy = s.archimedesBuoyancy;
     f.gravity = gravity;
@@ -39,10 +40,10 @@ PressureForces<Dim> pressureForces(const CouplingSettings& s, const Vector<Dim>&
 
 template<int Dim>
 SphDemCoupling<Dim>::SphDemCoupling(const fs::path& caseDir, const ParticleSet<Dim>& grains, double rho, double nu,
-                                    const Vector<Dim>& gravity, PhaseTimers& timers)
+                                    const Vector<Dim>& gravity, PhaseTimers& timers, const Vector<Dim>& meanPressureGradient)
     : settings_(CouplingSettings::read(caseDir)), rho_(rho), drag_(readDrag(caseDir, settings_, rho, nu)),
       porosity_(settings_.couplingLengthRatio * largestDiameter<Dim>(grains), settings_.minPorosity),
-      exchange_(porosity_.couplingLength(), *drag_, rho, pressureForces<Dim>(settings_, gravity)), timers_(timers),
+      exchange_(porosity_.couplingLength(), *drag_, rho, pressureForces<Dim>(settings_, gravity, meanPressureGradient)), timers_(timers),
       tPorosity_(timers.phase("porosity")), tExchange_(timers.phase("coupling exchange"))
 {
     if (!(porosity_.couplingLength() > 0))
@@ -69,7 +70,6 @@ template<int Dim>
 void SphDemCoupling<Dim>::advance(ParticleSet<Dim>& water, DemSolver<Dim>& dem, double dt)
 {
     const ParticleSet<Dim>& grains = dem.grains();
-    dem.sortByCell();  // before the loads: they are indexed by the grains' order
     if (settings_.twoWay)
     {
         PhaseTimers::Scope s(timers_, tPorosity_);

@@ -31,9 +31,11 @@ template<int Dim>
 class SphDemCoupling
 {
 public:
-    // rho, nu: the water's; gravity for Archimedes' buoyancy (if chosen instead of -V_s grad p).
+    // rho, nu: the water's; gravity for Archimedes' buoyancy (if chosen instead of -V_s grad p);
+    // a periodic flow's mean pressure gradient, part of the pressure force on the grains.
     SphDemCoupling(const std::filesystem::path& caseDir, const ParticleSet<Dim>& grains, double rho, double nu,
-                   const Vector<Dim>& gravity, PhaseTimers& timers);
+                   const Vector<Dim>& gravity, PhaseTimers& timers,
+                   const Vector<Dim>& meanPressureGradient = Vector<Dim>::Zero());
 
     // A fresh start: water made where grains lie carries only eps rho V of water (the grains fill
     // the rest, as setPorosity does for a fixed medium). Sets the water's porosity field and
@@ -41,6 +43,7 @@ public:
     std::size_t fillPores(ParticleSet<Dim>& water, const ParticleSet<Dim>& grains);
 
     // Steps 1-4 over dt. Two-way, `water` must have a porosity field (fillPores, or a restart).
+    // Sort the grains (DemSolver::sortByCell) before, not inside: the loads hold their order.
     void advance(ParticleSet<Dim>& water, DemSolver<Dim>& dem, double dt);
     bool twoWay() const { return settings_.twoWay; }
 

@@ -192,9 +192,9 @@ void DemSolver<Dim>::rebuildPairs(bool sortFirst)
 }
 
 template<int Dim>
-void DemSolver<Dim>::sortByCell()
+void DemSolver<Dim>::sortByCell(long timeIndex)
 {
-    rebuildPairs(true);
+    if (timeIndex % sortInterval == 0) rebuildPairs(true);
 }
 
 template<int Dim>

@@ -53,9 +53,14 @@ public:
 
     // Advances by dt in ceil(dt / subStep) equal sub-steps, with optional fluid loads.
     void advance(double dt, GrainLoads<Dim>* loads = nullptr);
-    // Sorts the grains in memory by cell (neighbours near in memory). Call between advances only:
-    // per-grain loads are indexed by the order at the time they were made.
-    void sortByCell();
+    // Sorts the grains in memory by cell (neighbours near in memory) on every sortInterval-th
+    // time step: a sort forces a neighbour rebuild that carries the contact history over by id
+    // (measured 46 ms for 7920 grains, 13% of a coupled step when done every step), and grains
+    // move little in a few steps. By the time index, so that a restarted run sorts when the
+    // uninterrupted one did. Call between advances only: per-grain loads are indexed by the
+    // order at the time they were made.
+    static constexpr long sortInterval = 25;
+    void sortByCell(long timeIndex);
 
     // Grains that left the bounds during the last advances: logged to
     // postProcessing/lostGrains/<startTime>/lostGrains.dat, then removed or the run stopped, as

@@ -53,6 +53,16 @@ IsphSettings<Dim> IsphSettings<Dim>::read(const fs::path& caseDir)
             domain.periodic[std::size_t(k)] = true;
         }
         s.periodicDomain = domain;
+        if (d.found("meanPressureGradient"))
+        {
+            s.meanPressureGradient = d.get<Vector<Dim>>("meanPressureGradient");
+            for (int k = 0; k < Dim; ++k)
+                if (s.meanPressureGradient[k] != 0 && !domain.periodic[std::size_t(k)])
+                    throw FatalError(domainFile.string(), d.find("meanPressureGradient")->line,
+                                     std::string("entry 'meanPressureGradient': a mean gradient along ") + names[k]
+                                     + ", which is not periodic; it can only drive a flow along periodic directions");
+        }
+        d.warnUnknownKeys({"FoamFile", "min", "max", "periodic", "meanPressureGradient"});
     }
     return s;
 }

@@ -6,7 +6,11 @@
 //   system/fvSolution  ISPH { densityRelaxation 0.01; freeSurfaceThreshold 0.95;
 //                             wallCondition noSlip; shiftingCoefficient 2;
 //                             pressureGradient conservative; }
-//   constant/domainProperties      (optional) periodic directions: min, max, periodic (x)
+//   constant/domainProperties      (optional) periodic directions: min, max, periodic (x);
+//                                  meanPressureGradient (0 -1e4) [Pa/m]: the mean gradient that
+//                                  drives a periodic flow (along periodic directions only; the
+//                                  pressure solved for is the periodic rest), as the pressure drop
+//                                  per length of a long channel or of a permeameter
 
 #include "case/CaseSettings.H"
 #include "neighbours/Domain.H"
@@ -40,6 +44,7 @@ struct IsphSettings
     // surface; A = shiftingCoefficient, 0 switches it off.
     double shiftingCoefficient = 2;
     std::optional<Domain<Dim>> periodicDomain;
+    Vector<Dim> meanPressureGradient = Vector<Dim>::Zero();
 
     static IsphSettings read(const std::filesystem::path& caseDir);
 };

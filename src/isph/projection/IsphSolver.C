@@ -106,6 +106,9 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     auto& p = fluid_.template field<scalar>("p");
     const double rho0 = settings_.rho0, nu = settings_.nu;
     const Vector<Dim> g = settings_.gravity;
+    // What drives the water besides the pressure it solves for: gravity and a periodic flow's
+    // mean pressure gradient.
+    const Vector<Dim> body = g - settings_.meanPressureGradient / rho0;
     const double eta2 = 0.01 * h_ * h_;
     const double R = support_;
     const bool noSlip = settings_.wall == WallCondition::noSlip;
@@ -168,7 +171,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         {
             const std::size_t i = std::size_t(li);
             const double bodyFactor = cr ? 1.0 / (*cr)[i] : 1.0, viscousFactor = (nuFactor ? (*nuFactor)[i] : 1.0) * bodyFactor;
-            Vector<Dim> a = bodyFactor * (couplingAcceleration_ ? Vector<Dim>(g + (*couplingAcceleration_)[i]) : g);
+            Vector<Dim> a = bodyFactor * (couplingAcceleration_ ? Vector<Dim>(body + (*couplingAcceleration_)[i]) : body);
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
             {
                 const unsigned j = pairs_.neighbours[q];

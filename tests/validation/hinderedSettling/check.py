@@ -1,0 +1,65 @@
+"""Hindered settling: a wall-to-wall block of beads at porosity eps settles through a closed tank,
+so the water it displaces flows up through it: (1 - eps) v_s + eps v_f = 0, the slip is v_s / eps.
+In a uniform suspension the water's momentum gives grad p = rho g + n F_d / eps, so each grain's
+balance m_s g - V_s grad p + F_d = 0 gives
+    F_d = eps (rho_s - rho_f) V_s g,   F_d = beta(eps, |v_s| / eps) |v_s| / eps,
+with Di Felice's beta (written out here from the paper): 1/2 C_D rho pi d^2/4 eps^(2 - chi) |u|,
+C_D = (0.63 + 4.8/sqrt(Re))^2, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2), Re = eps |u| d / nu.
+Measured: the mean vertical velocity of the middle half of the block (by height; its edges are
+not uniform suspension) over 0.1 <= t <= 0.25 s. Bounds: each within 15% of the prediction (the
+block is only ~30 grains high, its porosity is random and the walls loosen it: the 2D slab
+spheres next to a wall leave more water, measured +30% porosity there), and the settling speed
+must fall as eps falls, as the law says (the test's point).
+"""
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "utilities" / "postProcessing"))
+import sphdemPost  # noqa: E402
+
+rho, nu, g, d, rho_s = 1000.0, 1e-6, 9.81, 2.7e-3, 2500.0
+Vs = np.pi * d**3 / 6
+
+
+def di_felice(eps, u):
+    Re = max(eps * u * d / nu, 1e-12)
+    cd = (0.63 + 4.8 / np.sqrt(Re)) ** 2
+    chi = 3.7 - 0.65 * np.exp(-((1.5 - np.log10(Re)) ** 2) / 2)
+    return 0.5 * cd * rho * np.pi * d * d / 4 * eps ** (2 - chi) * u * u
+
+
+def predicted(eps):
+    lo, hi = 1e-6, 2.0  # settling speed [m/s], by bisection
+    for _ in range(200):
+        v = 0.5 * (lo + hi)
+        if di_felice(eps, v / eps) > eps * (rho_s - rho) * Vs * g:
+            hi = v
+        else:
+            lo = v
+    return v
+
+
+case = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
+failed = False
+speeds = []
+print(f"{'eps':>5s} {'measured [m/s]':>15s} {'predicted [m/s]':>16s} {'error':>8s}")
+for eps in (0.9, 0.8, 0.7):
+    samples = []
+    for t, b in sphdemPost.series(case / f"eps{eps}", "beads"):
+        if 0.1 - 1e-9 <= t <= 0.25 + 1e-9:
+            y = b["position"][:, 1]
+            lo, hi = np.percentile(y, [25, 75])
+            middle = (y >= lo) & (y <= hi)
+            samples.append(-b["U"][middle, 1].mean())
+    v, ref = np.mean(samples), predicted(eps)
+    speeds.append(v)
+    print(f"{eps:5.2f} {v:15.4f} {ref:16.4f} {100 * (v / ref - 1):7.1f}%")
+    if abs(v / ref - 1) > 0.15:
+        print(f"FAILED: eps {eps} settles off the prediction by more than 15%")
+        failed = True
+if not speeds[0] > speeds[1] > speeds[2]:
+    print("FAILED: the settling speed does not fall with the porosity")
+    failed = True
+sys.exit(1 if failed else 0)
