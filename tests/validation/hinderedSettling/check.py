@@ -6,10 +6,13 @@ balance m_s g - V_s grad p + F_d = 0 gives
 with Di Felice's beta (written out here from the paper): 1/2 C_D rho pi d^2/4 eps^(2 - chi) |u|,
 C_D = (0.63 + 4.8/sqrt(Re))^2, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2), Re = eps |u| d / nu.
 Measured: the mean vertical velocity of the middle half of the block (by height; its edges are
-not uniform suspension) over 0.1 <= t <= 0.25 s. Bounds: each within 15% of the prediction (the
-block is only ~30 grains high, its porosity is random and the walls loosen it: the 2D slab
-spheres next to a wall leave more water, measured +30% porosity there), and the settling speed
-must fall as eps falls, as the law says (the test's point).
+not uniform suspension) over 0.1 <= t <= 0.25 s.
+Bounds: the ratios v(eps) / v(0.9) within 5% of the law's (the test's point: the settling speed
+falls with eps as the drag law says; measured +3.7% at 0.8, +2.4% at 0.7); each speed within
+20% of the uniform suspension's. Measured 12-15% slow at every eps, the same at twice the width
+(so not a wall effect): in the block's middle the water rises 30-55% faster than the flux balance
+(1 - eps) v_s + eps v_f = 0 says, because the block, a heavy suspension over clear water, starts
+overturning (water down at the walls, up in the middle), which raises the slip and the drag.
 """
 import sys
 from pathlib import Path
@@ -43,7 +46,7 @@ def predicted(eps):
 
 case = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 failed = False
-speeds = []
+speeds, predictions = [], []
 print(f"{'eps':>5s} {'measured [m/s]':>15s} {'predicted [m/s]':>16s} {'error':>8s}")
 for eps in (0.9, 0.8, 0.7):
     samples = []
@@ -56,8 +59,15 @@ for eps in (0.9, 0.8, 0.7):
     v, ref = np.mean(samples), predicted(eps)
     speeds.append(v)
     print(f"{eps:5.2f} {v:15.4f} {ref:16.4f} {100 * (v / ref - 1):7.1f}%")
-    if abs(v / ref - 1) > 0.15:
-        print(f"FAILED: eps {eps} settles off the prediction by more than 15%")
+    if abs(v / ref - 1) > 0.20:
+        print(f"FAILED: eps {eps} settles off the prediction by more than 20%")
+        failed = True
+    predictions.append(ref)
+for k, eps in ((1, 0.8), (2, 0.7)):
+    measured, law = speeds[k] / speeds[0], predictions[k] / predictions[0]
+    print(f"v({eps}) / v(0.9): {measured:.3f}, the law's {law:.3f} ({100 * (measured / law - 1):+.1f}%)")
+    if abs(measured / law - 1) > 0.05:
+        print(f"FAILED: the settling speed at eps {eps} does not fall with eps as the law says (bound 5%)")
         failed = True
 if not speeds[0] > speeds[1] > speeds[2]:
     print("FAILED: the settling speed does not fall with the porosity")
