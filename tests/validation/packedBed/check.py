@@ -9,9 +9,10 @@ experiment's pressure taps would,
     dp/L = -dp/dy - G_y - rho g        (G_y the imposed mean gradient),
 against Ergun's for the measured superficial velocity U = <eps v_y> and porosity eps there,
     dp/L = 150 mu (1 - eps)^2 U / (eps^3 d^2) + 1.75 rho (1 - eps) U^2 / (eps^3 d),
-averaged over the last third of the run, where the flow must be steady (U within 3%: the
-drift then moves Ergun's gradient by under 6%, well inside the bound below).
-The issue asks for 5%; measured -12% at 0.9 and +24% at 0.6 of the drive (doc/coupling.md): the conservative pressure gradient the
+averaged over the second half of the run (every 5 ms: the pressure of a single write time is
+noisy, +-27% in its slope), where the flow must be steady (U changing by at most
+5%: that moves Ergun's gradient by under 10%, inside the bound below).
+The issue asks for 5%; measured +14% +- 3% (doc/coupling.md): the conservative pressure gradient the
 water feels differs from the slope of its pressure field where the particles' volumes vary (in
 the bed 0.39-0.87 of the clear-water mass as water circulates through the period), and the
 corrected gradient, which would read the slope exactly, blows up in this flow (measured twice:
@@ -55,15 +56,18 @@ for t, w in sphdemPost.series(case / "held", "water"):
     slope = np.polyfit(y[inside], w["p"][inside], 1)[0]
     rows.append((t, U, eps.mean(), -slope - G - rho * g))
 rows = np.array(rows)
-late = rows[rows[:, 0] >= rows[-1, 0] * 2 / 3]
+late = rows[rows[:, 0] >= rows[-1, 0] / 2]
 U, eps, measured = late[:, 1].mean(), late[:, 2].mean(), late[:, 3].mean()
+spread = late[:, 3].std() / np.sqrt(len(late))  # standard error of the mean over the write times
 ergun = 150 * rho * nu * (1 - eps) ** 2 * U / (eps**3 * d**2) + 1.75 * rho * (1 - eps) * U**2 / (eps**3 * d)
-drift = abs(late[-1, 1] / late[0, 1] - 1)
+# The flow's change over the second half, from a straight-line fit of U (single write times are noisy).
+slope_U = np.polyfit(late[:, 0], late[:, 1], 1)[0]
+drift = abs(slope_U * (late[-1, 0] - late[0, 0]) / U)
 threshold = (1 - eps) * (rho_s - rho) * g
-print(f"held bed interior: eps {eps:.4f}, U {1e3 * U:.3f} mm/s (change over the last third {100 * drift:.2f}%)")
-print(f"  frictional gradient {measured:.0f} Pa/m, Ergun {ergun:.0f} Pa/m: {100 * (measured / ergun - 1):+.2f}% "
+print(f"held bed interior: eps {eps:.4f}, U {1e3 * U:.3f} mm/s (change over the second half {100 * drift:.2f}%)")
+print(f"  frictional gradient {measured:.0f} +- {spread:.0f} Pa/m ({len(late)} write times), Ergun {ergun:.0f} Pa/m: {100 * (measured / ergun - 1):+.2f}% "
       f"({measured / threshold:.2f} of the fluidisation gradient {threshold:.0f} Pa/m)")
-if drift > 0.03:
+if drift > 0.05:
     print("FAILED: the held flow is not steady")
     failed = True
 if abs(measured / ergun - 1) > 0.30:

@@ -1,0 +1,137 @@
+"""Gate collapse (Sun, Sakai & Yamada 2013): from the VTK series of every run of this case (the
+case itself at 3 mm water spacing, and fine/ at 2 mm if Allrun made it), writes
+postProcessing/gateCollapse/
+    fronts_<run>.csv     t, water front, bead front [m], beads above the water, airborne ones
+    fronts.png           both fronts against t for every run
+    snapshot_<t>.png     water (blue) and beads (brown) at t = 0.1, 0.2, 0.3, 0.5, 1.0 s
+    convergence.csv      per run: spacing, particles, grains, steps, wall time, front
+                         differences to the finest run
+A front is the farthest x where a bin (two spacings wide) holds at least 3 particles of the
+phase, so one splashed droplet or a bead bouncing ahead does not stand for it. A bead is above
+the water when its centre stands more than 2 d above the highest water particle of its bin (or
+its bin holds no water); airborne ones among them touch nothing (nContacts 0): the paper's
+defect, beads scattered near the surface.
+With --check it exits non-zero if the run is not complete or airborne beads above the water exceed
+1% of the beads at any write time."""
+import os
+import re
+import sys
+from pathlib import Path
+
+project = Path(os.environ.get("SPHDEM_PROJECT_DIR", Path(__file__).resolve().parents[2]))
+sys.path.insert(0, str(project / "utilities" / "postProcessing"))
+import numpy as np  # noqa: E402
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import sphdemPost  # noqa: E402
+
+here = Path(__file__).resolve().parent
+args = [a for a in sys.argv[1:] if not a.startswith("-")]
+case = Path(args[0]) if args else here
+check = "--check" in sys.argv
+out = case / "postProcessing" / "gateCollapse"
+d = 2.7e-3
+snapshot_times = (0.1, 0.2, 0.3, 0.5, 1.0)
+
+
+def front(x, width):
+    """Farthest bin centre (bins `width` wide) holding at least 3 of the positions x."""
+    if len(x) == 0:
+        return 0.0
+    bins = np.floor(x / width).astype(int)
+    counts = np.bincount(bins - bins.min())
+    full = np.nonzero(counts >= 3)[0]
+    return (full.max() + bins.min() + 1) * width if len(full) else 0.0
+
+
+def above_water(water_x, bead_x, contacts, width):
+    """Beads more than 2 d above the local water surface, and those of them touching nothing."""
+    wb = np.floor(water_x[:, 0] / width).astype(int)
+    top = {}
+    for b, y in zip(wb, water_x[:, 1]):
+        top[b] = max(top.get(b, -np.inf), y)
+    bb = np.floor(bead_x[:, 0] / width).astype(int)
+    surface = np.array([top.get(b, -np.inf) for b in bb])
+    above = bead_x[:, 1] > surface + 2 * d
+    return int(above.sum()), int((above & (contacts == 0)).sum())
+
+
+def spacing(case_dir):
+    text = (case_dir / "system" / "createParticlesDict").read_text()
+    return float(re.search(r"^spacing\s+([0-9.eE+-]+)", text, re.M).group(1))
+
+
+def run_cost(case_dir):
+    """Steps and wall time from the solver's log."""
+    log = (case_dir / "log.isphDem").read_text()
+    steps = len(re.findall(r"^Time = ", log, re.M))
+    times = re.findall(r"ExecutionTime = ([0-9.eE+-]+) s\s+ClockTime = ([0-9.eE+-]+) s", log)
+    return steps, float(times[-1][1]) if times else float("nan")
+
+
+def analyse(case_dir):
+    dx = spacing(case_dir)
+    water = list(sphdemPost.series(case_dir, "water"))
+    beads = dict(sphdemPost.series(case_dir, "beads"))
+    rows, frames = [], {}
+    for t, w in water:
+        b = beads[min(beads, key=lambda s: abs(s - t))]
+        contacts = b.get("nContacts", np.ones(len(b["position"])))
+        n_above, n_airborne = above_water(w["position"], b["position"], contacts, 2 * dx)
+        rows.append((t, front(w["position"][:, 0], 2 * dx), front(b["position"][:, 0], 2 * d), n_above, n_airborne))
+        for ts in snapshot_times:
+            if abs(t - ts) < 1e-6:
+                frames[ts] = (w["position"], b["position"])
+    return dx, np.array(rows), frames, len(water[-1][1]["position"]), len(b["position"])
+
+
+runs = [("base", case)] + ([("fine", case / "fine")] if (case / "fine" / "log.isphDem").exists() else [])
+results = {}
+for name, case_dir in runs:
+    dx, rows, frames, n_water, n_beads = analyse(case_dir)
+    results[name] = (dx, rows, frames, n_water, n_beads, *run_cost(case_dir))
+    sphdemPost.write_csv(out / f"fronts_{name}.csv", "t,waterFront,beadFront,beadsAboveWater,airborneAboveWater",
+                         [rows[:, i] for i in range(5)],
+                         f"sphdem gateCollapse, water spacing {dx} m: fronts [m] (bins of 2 spacings / 2 d with >= 3 particles)")
+
+fig, ax = plt.subplots(figsize=(7, 4.5))
+for name, (dx, rows, *_rest) in results.items():
+    style = "-" if name == "base" else "--"
+    ax.plot(rows[:, 0], rows[:, 1], "b" + style, label=f"water front, {1e3 * dx:g} mm")
+    ax.plot(rows[:, 0], rows[:, 2], color="saddlebrown", linestyle=style, label=f"bead front, {1e3 * dx:g} mm")
+ax.axhline(0.6, color="grey", lw=0.8)
+ax.set_xlabel("t [s]"); ax.set_ylabel("front x [m]"); ax.legend(); ax.grid(alpha=0.3)
+ax.set_title("Gate collapse: water and glass beads (d = 2.7 mm)")
+fig.tight_layout(); fig.savefig(out / "fronts.png", dpi=120); plt.close(fig)
+
+dx, rows, frames, *_ = results["base"]
+for ts, (xw, xb) in sorted(frames.items()):
+    fig, ax = plt.subplots(figsize=(8, 3.6))
+    ax.scatter(xw[:, 0], xw[:, 1], s=1.5, color="tab:blue", label="water", linewidths=0)
+    ax.scatter(xb[:, 0], xb[:, 1], s=1.5, color="saddlebrown", label="beads", linewidths=0)
+    ax.set_xlim(-0.01, 0.61); ax.set_ylim(-0.01, 0.35); ax.set_aspect("equal")
+    ax.set_title(f"t = {ts:g} s"); ax.legend(loc="upper right", markerscale=6)
+    fig.tight_layout(); fig.savefig(out / f"snapshot_{ts:g}.png", dpi=120); plt.close(fig)
+
+finest = results[runs[-1][0]][1]
+table = []
+for name, (dx, rows, frames, n_water, n_beads, steps, wall) in results.items():
+    t = rows[:, 0]
+    dw = np.max(np.abs(rows[:, 1] - np.interp(t, finest[:, 0], finest[:, 1])))
+    db = np.max(np.abs(rows[:, 2] - np.interp(t, finest[:, 0], finest[:, 2])))
+    table.append((dx, n_water, n_beads, steps, wall, dw, db))
+    print(f"{name}: spacing {1e3 * dx:g} mm, {n_water} water, {n_beads} beads, {steps} steps, {wall:.0f} s wall; "
+          f"largest front differences to the finest run: water {1e3 * dw:.1f} mm, beads {1e3 * db:.1f} mm; "
+          f"beads above the water: max {int(rows[:, 3].max())}, airborne max {int(rows[:, 4].max())}")
+sphdemPost.write_csv(out / "convergence.csv", "spacing,water,beads,steps,wallTime,waterFrontDiff,beadFrontDiff",
+                     [np.array(c) for c in zip(*table)], "sphdem gateCollapse: cost and front differences [m] to the finest run")
+print("t [s]   water front [m]   bead front [m]   beads above water   airborne")
+for r in rows:
+    print(f"{r[0]:5.2f}   {r[1]:15.3f}   {r[2]:14.3f}   {int(r[3]):17d}   {int(r[4]):8d}")
+
+if check:
+    if rows[-1, 0] < 1 - 1e-6:
+        sys.exit(f"the run stopped at t = {rows[-1, 0]} s, before 1 s")
+    if rows[:, 4].max() > 0.01 * results["base"][4]:
+        sys.exit(f"up to {int(rows[:, 4].max())} airborne beads above the water: more than 1% of the beads")
