@@ -182,9 +182,12 @@ TEST(GrainPorosity, RunningFormKeepsTheFilledPorosity)
     EXPECT_LT(worst, 0.01);
 }
 
-// d eps/dt from the grains' velocities against a central difference of eps with the grains moved
-// by +-v dt (v differing per grain, dt = 1e-6 s: the difference's truncation error is ~1e-10 of
-// the rate): agreement to 1e-5 of the largest rate.
+// d eps/dt from the grains' velocities is minus the rate of the solid volume in the kernel over
+// the mixture's, -(ds/dt)/(w + s): the continuity it enters lets the water give way to the grains
+// (the water's own sum w, held here, is what the flow then changes). With eps = w/(w + s) and w
+// fixed, s/(w + s) = (1/eps - 1) eps, so the rate must equal -eps d(1/eps)/dt, taken as a central
+// difference with the grains moved by +-v dt (v differing per grain, dt = 1e-6 s: truncation
+// ~1e-10 of the rate): agreement to 1e-5 of the largest rate.
 TEST(GrainPorosity, RateMatchesTheMovingGrains)
 {
     const double L = 0.05;
@@ -207,7 +210,7 @@ TEST(GrainPorosity, RateMatchesTheMovingGrains)
     for (std::size_t a = 0; a < water.size(); ++a)
     {
         largest = std::max(largest, std::abs(rate[a]));
-        worst = std::max(worst, std::abs(rate[a] - (plus[a] - minus[a]) / (2 * dt)));
+        worst = std::max(worst, std::abs(rate[a] + eps[a] * (1 / plus[a] - 1 / minus[a]) / (2 * dt)));
     }
     std::cout << "d eps/dt: largest " << largest << " 1/s, worst difference " << worst << " 1/s\n";
     EXPECT_GT(largest, 1.0);

@@ -6,8 +6,8 @@ postProcessing/gateCollapse/
     snapshot_<t>.png     water (blue) and beads (brown) at t = 0.1, 0.2, 0.3, 0.5, 1.0 s
     convergence.csv      per run: spacing, particles, grains, steps, wall time, front
                          differences to the finest run
-A front is the farthest x where a bin (two spacings wide) holds at least 3 particles of the
-phase, so one splashed droplet or a bead bouncing ahead does not stand for it. A bead is above
+A front is the far edge of the farthest bin (two spacings wide) that holds at least 3 particles
+of the phase, so one splashed droplet or a bead bouncing ahead does not stand for it. A bead is above
 the water when its centre stands more than 2 d above the highest water particle of its bin (or
 its bin holds no water); airborne ones among them touch nothing (nContacts 0): the paper's
 defect, beads scattered near the surface.
@@ -36,7 +36,7 @@ snapshot_times = (0.1, 0.2, 0.3, 0.5, 1.0)
 
 
 def front(x, width):
-    """Farthest bin centre (bins `width` wide) holding at least 3 of the positions x."""
+    """Far edge of the farthest bin (bins `width` wide) holding at least 3 of the positions x."""
     if len(x) == 0:
         return 0.0
     bins = np.floor(x / width).astype(int)
@@ -116,17 +116,17 @@ for ts, (xw, xb) in sorted(frames.items()):
 
 finest = results[runs[-1][0]][1]
 table = []
-for name, (dx, rows, frames, n_water, n_beads, steps, wall) in results.items():
-    t = rows[:, 0]
-    dw = np.max(np.abs(rows[:, 1] - np.interp(t, finest[:, 0], finest[:, 1])))
-    db = np.max(np.abs(rows[:, 2] - np.interp(t, finest[:, 0], finest[:, 2])))
-    table.append((dx, n_water, n_beads, steps, wall, dw, db))
-    print(f"{name}: spacing {1e3 * dx:g} mm, {n_water} water, {n_beads} beads, {steps} steps, {wall:.0f} s wall; "
+for name, (run_dx, run_rows, _frames, n_water, n_beads, steps, wall) in results.items():
+    t = run_rows[:, 0]
+    dw = np.max(np.abs(run_rows[:, 1] - np.interp(t, finest[:, 0], finest[:, 1])))
+    db = np.max(np.abs(run_rows[:, 2] - np.interp(t, finest[:, 0], finest[:, 2])))
+    table.append((run_dx, n_water, n_beads, steps, wall, dw, db))
+    print(f"{name}: spacing {1e3 * run_dx:g} mm, {n_water} water, {n_beads} beads, {steps} steps, {wall:.0f} s wall; "
           f"largest front differences to the finest run: water {1e3 * dw:.1f} mm, beads {1e3 * db:.1f} mm; "
-          f"beads above the water: max {int(rows[:, 3].max())}, airborne max {int(rows[:, 4].max())}")
+          f"beads above the water: max {int(run_rows[:, 3].max())}, airborne max {int(run_rows[:, 4].max())}")
 sphdemPost.write_csv(out / "convergence.csv", "spacing,water,beads,steps,wallTime,waterFrontDiff,beadFrontDiff",
                      [np.array(c) for c in zip(*table)], "sphdem gateCollapse: cost and front differences [m] to the finest run")
-print("t [s]   water front [m]   bead front [m]   beads above water   airborne")
+print("base run: t [s]   water front [m]   bead front [m]   beads above water   airborne")
 for r in rows:
     print(f"{r[0]:5.2f}   {r[1]:15.3f}   {r[2]:14.3f}   {int(r[3]):17d}   {int(r[4]):8d}")
 

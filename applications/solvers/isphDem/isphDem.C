@@ -104,6 +104,12 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
             coupling = std::make_unique<SphDemCoupling<Dim>>(caseDir, *grains, isphSettings.rho0, isphSettings.nu,
                                                              isphSettings.gravity, timers, isphSettings.meanPressureGradient);
             std::cout << '\n' << coupling->summary() << '\n';
+            // Water made for a fixed medium (setPorosity) carries that medium's masses and resistance.
+            for (const char* f : {"addedMass", "resistanceLinear", "d50"})
+                if (water->hasField(f))
+                    throw FatalError(time.timePath().string(), 0, "water set '" + water->name() + "' has the field '" + f
+                                     + "' of a fixed porous medium (setPorosity): with grains the porosity comes from "
+                                       "them; make the water again with createParticles");
             // A restart has the porosity (and the masses that go with it) from the run before.
             if (coupling->twoWay() && !water->hasField("porosity"))
                 std::cout << "Water inside the grain bed: " << coupling->fillPores(*water, *grains)

@@ -89,8 +89,9 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         const double theta = std::min(1.0, S), Vs = sphereVolume(d[i]);
         wetted_[i] = theta;
         porosity_[i] = porosity;
-        if (forces_.pressureGradient) loads.force[i] -= theta * Vs * (gradP + forces_.meanPressureGradient);
+        if (forces_.pressureGradient) loads.force[i] -= theta * Vs * gradP;
         if (forces_.buoyancy) loads.force[i] -= theta * rho_ * Vs * forces_.gravity;
+        loads.force[i] -= theta * Vs * forces_.meanPressureGradient;  // a periodic flow's drive, not in p
         loads.fluidVelocity[i] = velocity;
         loads.dragCoefficient[i] = theta * drag_.coefficient({porosity, d[i], (velocity - v[i]).norm()});
     }

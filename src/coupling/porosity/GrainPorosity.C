@@ -73,7 +73,7 @@ void GrainPorosity<Dim>::compute(const ParticleSet<Dim>& water, const ParticleSe
     {
         const double mixture = water_[a] + solid_[a], share = water_[a] / mixture;
         eps[a] = std::max(minPorosity_, share);
-        if (rate && share > minPorosity_) (*rate)[a] = water_[a] * solidRate_[a] / (mixture * mixture);
+        if (rate && share > minPorosity_) (*rate)[a] = solidRate_[a] / mixture;
     }
 }
 

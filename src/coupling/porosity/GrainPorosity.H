@@ -31,9 +31,11 @@ public:
     GrainPorosity(double couplingLength, double minPorosity);
 
     // A run: eps at the water particles, and, if `rate` is given, d eps/dt at each particle's
-    // fixed position from the grains' velocities U,
-    //     d eps/dt = w_a / (w_a + s_a)^2 sum_i V_s,i v_i . grad_a W(x_a - x_i)  (0 where eps is floored),
-    // analytic in time, so it carries none of the noise of differencing eps between steps.
+    // fixed position from the grains' velocities U: the solid fraction s / (w + s) changes as the
+    // grains move while the mixture stays full (the water gives way: that is what the continuity
+    // the rate enters is solved for), so
+    //     d eps/dt = -(ds/dt) / (w_a + s_a) = sum_i V_s,i v_i . grad_a W(x_a - x_i) / (w_a + s_a)
+    // (0 where eps is floored), analytic in time: none of the noise of differencing eps.
     void compute(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, double rho, std::vector<double>& eps,
                  std::vector<double>* rate = nullptr);
     // A fresh lattice: the water fills the mixture (its masses are scaled by eps afterwards).

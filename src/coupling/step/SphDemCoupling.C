@@ -12,11 +12,17 @@ namespace fs = std::filesystem;
 
 namespace
 {
+// h_c = couplingLength times the largest grain diameter.
 template<int Dim>
-double largestDiameter(const ParticleSet<Dim>& grains)
+double couplingLengthOf(const CouplingSettings& s, const ParticleSet<Dim>& grains, const fs::path& caseDir)
 {
     const auto& d = grains.template field<scalar>("d");
-    return d.empty() ? 0.0 : *std::max_element(d.begin(), d.end());
+    const double largest = d.empty() ? 0.0 : *std::max_element(d.begin(), d.end());
+    if (!(largest > 0))
+        throw FatalError((caseDir / "constant" / "couplingProperties").string(), 0,
+                         "grain set '" + grains.name() + "' holds no grain of positive diameter: the coupling length "
+                         "(couplingLength times the largest diameter) needs one");
+    return s.couplingLengthRatio * largest;
 }
 
 std::unique_ptr<DragModel> readDrag(const fs::path& caseDir, const CouplingSettings& s, double rho, double nu)
@@ -42,14 +48,10 @@ template<int Dim>
 SphDemCoupling<Dim>::SphDemCoupling(const fs::path& caseDir, const ParticleSet<Dim>& grains, double rho, double nu,
                                     const Vector<Dim>& gravity, PhaseTimers& timers, const Vector<Dim>& meanPressureGradient)
     : settings_(CouplingSettings::read(caseDir)), rho_(rho), drag_(readDrag(caseDir, settings_, rho, nu)),
-      porosity_(settings_.couplingLengthRatio * largestDiameter<Dim>(grains), settings_.minPorosity),
+      porosity_(couplingLengthOf<Dim>(settings_, grains, caseDir), settings_.minPorosity),
       exchange_(porosity_.couplingLength(), *drag_, rho, pressureForces<Dim>(settings_, gravity, meanPressureGradient)), timers_(timers),
       tPorosity_(timers.phase("porosity")), tExchange_(timers.phase("coupling exchange"))
-{
-    if (!(porosity_.couplingLength() > 0))
-        throw FatalError((caseDir / "constant" / "couplingProperties").string(), 0,
-                         "the grain set has no grains of positive diameter to set the coupling length from");
-}
+{}
 
 template<int Dim>
 std::size_t SphDemCoupling<Dim>::fillPores(ParticleSet<Dim>& water, const ParticleSet<Dim>& grains)

@@ -145,7 +145,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     const std::vector<scalar>* cr = optional("addedMass");
     const std::vector<scalar>* nuFactor = optional("viscosityFactor");
     const std::vector<scalar>* resA = optional("resistanceLinear");
-    const std::vector<scalar>* resB = optional("resistanceQuadratic");
+    const std::vector<scalar>* resB = resA ? optional("resistanceQuadratic") : nullptr;
+    if (resA && !resB) throw FatalError("water set '" + fluid_.name() + "' has resistanceLinear but no resistanceQuadratic");
     const auto& grainU = resA ? fluid_.template field<Vector<Dim>>("grainVelocity") : noVector;
     // Each particle carries a constant mass of water; in a porous zone that water fills only eps
     // of the volume it stands for, V_i = m_i / (eps_i rho0), so the particles spread out there
@@ -276,9 +277,9 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 // The pair's volume: symmetric (harmonic mean) so that the matrix is; V in clear water.
                 const double Vj = volumeOf(j), Vij = Vj == volume_[i] ? Vj : 2 * Vj * volume_[i] / (Vj + volume_[i]);
                 double A = laplacianScale_ * 2 * Vij * dW * rn / (rn * rn + eta2);  // < 0
-                // Porous zones: the water's continuity is div(eps u) = 0 (a particle entering a lower
-                // porosity expands its water), so the projection is div(eps kappa grad p) =
-                // rho0 div(eps u*)/dt; the harmonic mean of the pair's eps kappa keeps the matrix
+                // Porous zones: the water's continuity is div(eps u) = -d eps/dt (a particle entering
+                // a lower porosity expands its water), so the projection is div(eps kappa grad p) =
+                // rho0 (div(eps u*) + d eps/dt)/dt; the harmonic mean of the pair's eps kappa keeps the matrix
                 // symmetric, and every factor is exactly 1 in clear water.
                 if (porous && j < nf)
                 {

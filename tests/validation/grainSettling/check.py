@@ -9,12 +9,15 @@ the whole history within 3% of the terminal velocity (RMS). Two-way: the grain d
 water along and settles faster than the ODE says (the known self-induced velocity of unresolved
 coupling, about d / h_c); reported, and bounded to lie between 1x and 1.5x the one-way value.
 """
+import os
 import sys
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "utilities" / "postProcessing"))
+# The sphdem tree: from RunFunctions (also for a copy of the case elsewhere), else three levels up.
+project = Path(os.environ["SPHDEM_PROJECT_DIR"]) if "SPHDEM_PROJECT_DIR" in os.environ else Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import sphdemPost  # noqa: E402
 
 rho_f, nu, g, d, rho_s = 1000.0, 1e-6, 9.81, 1e-4, 2500.0

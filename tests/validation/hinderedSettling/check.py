@@ -8,18 +8,22 @@ C_D = (0.63 + 4.8/sqrt(Re))^2, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2), Re
 Measured: the mean vertical velocity of the middle half of the block (by height; its edges are
 not uniform suspension) over 0.1 <= t <= 0.25 s.
 Bounds: the ratios v(eps) / v(0.9) within 5% of the law's (the test's point: the settling speed
-falls with eps as the drag law says; measured +3.7% at 0.8, +2.4% at 0.7); each speed within
-20% of the uniform suspension's. Measured 12-15% slow at every eps, the same at twice the width
-(so not a wall effect): in the block's middle the water rises 30-55% faster than the flux balance
+falls with eps as the drag law says; measured -1.3% at 0.8, +3.6% at 0.7); each speed within
+20% of the uniform suspension's. Measured 13-17% slow at every eps (12-15%, the same at 0.06 and
+0.12 m width, with an earlier porosity-rate source 1/eps too small: not a wall effect); in
+the block's middle the water rises 30-55% faster than the flux balance
 (1 - eps) v_s + eps v_f = 0 says, because the block, a heavy suspension over clear water, starts
 overturning (water down at the walls, up in the middle), which raises the slip and the drag.
 """
+import os
 import sys
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "utilities" / "postProcessing"))
+# The sphdem tree: from RunFunctions (also for a copy of the case elsewhere), else three levels up.
+project = Path(os.environ["SPHDEM_PROJECT_DIR"]) if "SPHDEM_PROJECT_DIR" in os.environ else Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import sphdemPost  # noqa: E402
 
 rho, nu, g, d, rho_s = 1000.0, 1e-6, 9.81, 2.7e-3, 2500.0

@@ -20,12 +20,15 @@ max |U| 4500 m/s by 0.11 s without shifting, 1.5 m/s and rising with densityRela
 The bound here is therefore 30%: it still catches a drag off by its own order (a transmissive
 drag without its 1/(1 - eps) is 40% low, a buoyancy counted twice lifts the held bed).
 """
+import os
 import sys
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "utilities" / "postProcessing"))
+# The sphdem tree: from RunFunctions (also for a copy of the case elsewhere), else three levels up.
+project = Path(os.environ["SPHDEM_PROJECT_DIR"]) if "SPHDEM_PROJECT_DIR" in os.environ else Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import sphdemPost  # noqa: E402
 
 rho, nu, g, d, rho_s = 1000.0, 1e-6, 9.81, 2.7e-3, 2500.0
