@@ -4,8 +4,9 @@ postProcessing/gateCollapse/
     fronts_<run>.csv     t, water front, bead front [m], beads above the water, airborne ones
     fronts.png           both fronts against t for every run
     snapshot_<t>.png     water (blue) and beads (brown) at t = 0.1, 0.2, 0.3, 0.5, 1.0 s
-    convergence.csv      per run: spacing, particles, grains, steps, wall time, front
-                         differences to the finest run
+    convergence.csv      per run: spacing, particles, grains, steps and wall time of the whole
+                         run, largest front differences to the finest run over the time both
+                         reached
 A front is the far edge of the farthest bin (two spacings wide) that holds at least 3 particles
 of the phase, so one splashed droplet or a bead bouncing ahead does not stand for it. A bead is above
 the water when its centre stands more than 2 d above the highest water particle of its bin (or
@@ -116,13 +117,16 @@ for ts, (xw, xb) in sorted(frames.items()):
 
 finest = results[runs[-1][0]][1]
 table = []
+common = min(r[1][-1, 0] for r in results.values())  # the fine run stops at 0.3 s
 for name, (run_dx, run_rows, _frames, n_water, n_beads, steps, wall) in results.items():
+    run_rows = run_rows[run_rows[:, 0] <= common + 1e-9]
     t = run_rows[:, 0]
     dw = np.max(np.abs(run_rows[:, 1] - np.interp(t, finest[:, 0], finest[:, 1])))
     db = np.max(np.abs(run_rows[:, 2] - np.interp(t, finest[:, 0], finest[:, 2])))
     table.append((run_dx, n_water, n_beads, steps, wall, dw, db))
-    print(f"{name}: spacing {1e3 * run_dx:g} mm, {n_water} water, {n_beads} beads, {steps} steps, {wall:.0f} s wall; "
-          f"largest front differences to the finest run: water {1e3 * dw:.1f} mm, beads {1e3 * db:.1f} mm; "
+    print(f"{name}: spacing {1e3 * run_dx:g} mm, {n_water} water, {n_beads} beads, {steps} steps to "
+          f"{run_rows[-1, 0]:g} s of {results[name][1][-1, 0]:g} s, {wall:.0f} s wall; up to {common:g} s the largest "
+          f"front differences to the finest run: water {1e3 * dw:.1f} mm, beads {1e3 * db:.1f} mm; "
           f"beads above the water: max {int(run_rows[:, 3].max())}, airborne max {int(run_rows[:, 4].max())}")
 sphdemPost.write_csv(out / "convergence.csv", "spacing,water,beads,steps,wallTime,waterFrontDiff,beadFrontDiff",
                      [np.array(c) for c in zip(*table)], "sphdem gateCollapse: cost and front differences [m] to the finest run")

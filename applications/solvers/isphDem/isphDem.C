@@ -190,9 +190,10 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         time.printExecutionTime(std::cout);
         if (!isph) continue;  // grains only: the outer step stays as controlDict says, DEM sub-steps inside
         const double stable = std::min(isph->stableDeltaT(time.maxCo()), coupling ? coupling->stableDeltaT() : 1e300);
-        // A step a million times below the requested one means the flow has blown up: stop
-        // cleanly instead of crawling on towards NaN.
-        if (stable < 1e-6 * initialDeltaT)
+        // A step a thousand times below the requested one means the flow has blown up: stop
+        // cleanly instead of crawling on towards NaN. (Impacts take the step down by 10-20 times;
+        // a coupled run that blew up at 2 mm crawled on at 1e-4 of its first step, 150 km/s.)
+        if (stable < 1e-3 * initialDeltaT)
             throw FatalError("the stable time step fell to " + std::to_string(stable) + " s at t = " + time.timeName()
                              + " (max |U| = " + std::to_string(isph->maxSpeed()) + " m/s): the flow is unstable");
         if (!time.adjustTimeStep() && stable < time.deltaT() && !warnedStep)
