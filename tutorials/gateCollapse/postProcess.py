@@ -119,15 +119,15 @@ finest = results[runs[-1][0]][1]
 table = []
 common = min(r[1][-1, 0] for r in results.values())  # the fine run stops at 0.3 s
 for name, (run_dx, run_rows, _frames, n_water, n_beads, steps, wall) in results.items():
-    run_rows = run_rows[run_rows[:, 0] <= common + 1e-9]
-    t = run_rows[:, 0]
-    dw = np.max(np.abs(run_rows[:, 1] - np.interp(t, finest[:, 0], finest[:, 1])))
-    db = np.max(np.abs(run_rows[:, 2] - np.interp(t, finest[:, 0], finest[:, 2])))
+    shared = run_rows[run_rows[:, 0] <= common + 1e-9]
+    t = shared[:, 0]
+    dw = np.max(np.abs(shared[:, 1] - np.interp(t, finest[:, 0], finest[:, 1])))
+    db = np.max(np.abs(shared[:, 2] - np.interp(t, finest[:, 0], finest[:, 2])))
     table.append((run_dx, n_water, n_beads, steps, wall, dw, db))
-    print(f"{name}: spacing {1e3 * run_dx:g} mm, {n_water} water, {n_beads} beads, {steps} steps to "
-          f"{run_rows[-1, 0]:g} s of {results[name][1][-1, 0]:g} s, {wall:.0f} s wall; up to {common:g} s the largest "
-          f"front differences to the finest run: water {1e3 * dw:.1f} mm, beads {1e3 * db:.1f} mm; "
-          f"beads above the water: max {int(run_rows[:, 3].max())}, airborne max {int(run_rows[:, 4].max())}")
+    print(f"{name}: spacing {1e3 * run_dx:g} mm, {n_water} water, {n_beads} beads, {steps} steps and {wall:.0f} s wall "
+          f"to {run_rows[-1, 0]:g} s; up to {common:g} s the largest front differences to the finest run: water "
+          f"{1e3 * dw:.1f} mm, beads {1e3 * db:.1f} mm; beads above the water: max {int(run_rows[:, 3].max())}, "
+          f"airborne max {int(run_rows[:, 4].max())}")
 sphdemPost.write_csv(out / "convergence.csv", "spacing,water,beads,steps,wallTime,waterFrontDiff,beadFrontDiff",
                      [np.array(c) for c in zip(*table)], "sphdem gateCollapse: cost and front differences [m] to the finest run")
 print("base run: t [s]   water front [m]   bead front [m]   beads above water   airborne")
