@@ -180,6 +180,33 @@ TEST(ParticleGenerator, hexagonalGrainPackWithExactCount)
     EXPECT_NEAR(beads.field<scalar>("mass")[0], 2500 * M_PI / 6 * std::pow(0.0027, 3), 1e-18);
 }
 
+TEST(ParticleGenerator, hexagonalPitchLoosensTheFccPack)
+{
+    // FCC sites pitch d apart fill pi / (3 sqrt(2)) / pitch^3 of the volume: 0.7405 at 1, 0.6217 at
+    // 1.06 (porosity 0.378, a poured bed's). Counted in a window of 3 x 3 x 3 whole cubic cells
+    // (side a = sqrt(2) pitch d) shifted a quarter cell off the sites, which holds 4 per cell
+    // exactly when the lattice has that cell: a wrong pitch or basis misses by a whole layer.
+    for (const double pitch : {1.0, 1.06})
+    {
+        auto gen = generate<3>("beads { kind grain; diameter 0.002; density 2500; pitch " + std::to_string(pitch)
+                               + "; geometry { type box; min (0 0 0); max (0.04 0.04 0.04); } }");
+        const auto& beads = setNamed(gen, "beads");
+        const double a = std::sqrt(2.0) * pitch * 0.002, lo = 0.001 + 0.75 * a, hi = lo + 3 * a;
+        long inside = 0;
+        for (const auto& x : beads.position()) inside += (x.array() >= lo).all() && (x.array() < hi).all() ? 1 : 0;
+        const double solid = double(inside) * M_PI / 6 * std::pow(0.002, 3) / std::pow(hi - lo, 3);
+        EXPECT_NEAR(solid, M_PI / (3 * std::sqrt(2.0)) / std::pow(pitch, 3), 1e-9) << "pitch " << pitch;
+        // Nearest sites exactly pitch d apart (none closer).
+        double nearest = 1;
+        for (std::size_t i = 1; i < beads.size(); ++i) nearest = std::min(nearest, (beads.position()[i] - beads.position()[0]).norm());
+        EXPECT_NEAR(nearest, pitch * 0.002, 1e-12);
+    }
+    const std::string e = errorOf([] {
+        generate<3>("beads { kind grain; diameter 0.002; density 2500; pitch 0.9; geometry { type box; min (0 0 0); max (0.01 0.01 0.01); } }");
+    });
+    EXPECT_NE(e.find("pitch"), std::string::npos) << e;
+}
+
 TEST(ParticleGenerator, randomPolydispersePacksHaveNoOverlap)
 {
     for (const char* dist : {"type uniform; min 0.002; max 0.004;", "type normal; mean 0.003; standardDeviation 0.0004;",

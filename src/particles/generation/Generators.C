@@ -46,7 +46,7 @@ WallPoints<Dim> wallLayers(const Shape<Dim>& shape, WallSide side, double thickn
 template<int Dim>
 GrainPoints<Dim> packGrains(const Shape<Dim>& shape, GrainPacking packing, double maxDiameter,
                             const std::function<double(std::mt19937_64&)>& diameter, long count, unsigned seed,
-                            const Vector<Dim>& up)
+                            const Vector<Dim>& up, double pitch)
 {
     std::mt19937_64 rng(seed);
     GrainPoints<Dim> g;
@@ -59,7 +59,7 @@ GrainPoints<Dim> packGrains(const Shape<Dim>& shape, GrainPacking packing, doubl
         // grains rest on its walls; grains may touch the boundary.
         const Vector<Dim> anchor = box.min + Vector<Dim>::Constant(0.5 * maxDiameter);
         std::vector<Vector<Dim>> sites;
-        for (const Vector<Dim>& x : latticePoints(box, maxDiameter, anchor, LatticeType::hexagonal))
+        for (const Vector<Dim>& x : latticePoints(box, pitch * maxDiameter, anchor, LatticeType::hexagonal))
             if (shape.signedDistance(x) <= -0.5 * maxDiameter * (1 - 1e-9)) sites.push_back(x);
         std::stable_sort(sites.begin(), sites.end(), [&](const Vector<Dim>& a, const Vector<Dim>& b) {
             return a.dot(up) < b.dot(up) - 1e-9 * maxDiameter;
@@ -118,7 +118,7 @@ template std::vector<Vector<2>> fillShape<2>(const Shape<2>&, double, const Vect
 template std::vector<Vector<3>> fillShape<3>(const Shape<3>&, double, const Vector<3>&, LatticeType);
 template WallPoints<2> wallLayers<2>(const Shape<2>&, WallSide, double, double, const Vector<2>&, const std::function<bool(const Vector<2>&)>&);
 template WallPoints<3> wallLayers<3>(const Shape<3>&, WallSide, double, double, const Vector<3>&, const std::function<bool(const Vector<3>&)>&);
-template GrainPoints<2> packGrains<2>(const Shape<2>&, GrainPacking, double, const std::function<double(std::mt19937_64&)>&, long, unsigned, const Vector<2>&);
-template GrainPoints<3> packGrains<3>(const Shape<3>&, GrainPacking, double, const std::function<double(std::mt19937_64&)>&, long, unsigned, const Vector<3>&);
+template GrainPoints<2> packGrains<2>(const Shape<2>&, GrainPacking, double, const std::function<double(std::mt19937_64&)>&, long, unsigned, const Vector<2>&, double);
+template GrainPoints<3> packGrains<3>(const Shape<3>&, GrainPacking, double, const std::function<double(std::mt19937_64&)>&, long, unsigned, const Vector<3>&, double);
 
 }  // namespace sphdem

@@ -46,10 +46,11 @@ struct GrainPoints
 // Grains fully inside the shape, no two overlapping. `diameter()` draws a diameter;
 // `maxDiameter` bounds every draw. With count > 0 exactly that many grains (the lowest along
 // `up` first for the hexagonal pack, whose lattice starts at the region's lower corner), or an
-// error saying how many fit.
+// error saying how many fit. The hexagonal pack's sites lie `pitch` (>= 1) largest diameters
+// apart: 1 is close-packed, more a looser pack with the same structure.
 template<int Dim>
 GrainPoints<Dim> packGrains(const Shape<Dim>& shape, GrainPacking packing, double maxDiameter,
                             const std::function<double(std::mt19937_64&)>& diameter, long count, unsigned seed,
-                            const Vector<Dim>& up);
+                            const Vector<Dim>& up, double pitch = 1);
 
 }  // namespace sphdem

@@ -243,6 +243,10 @@ void ParticleGenerator<Dim>::makeGrains(const Dictionary& region, const Shape<Di
     const auto diameter = readDiameters(region, maxD, meanD);
     const GrainPacking packing = selectNamedOrDefault<GrainPacking>(region, "packing",
         {{"hexagonal", GrainPacking::hexagonal}, {"random", GrainPacking::random}}, "packing", GrainPacking::hexagonal);
+    // A close-packed lattice is denser than a poured bed in 3D (FCC: eps = 0.26 against about
+    // 0.38 for glass beads); a pitch above 1 spaces its sites to a bed's porosity.
+    const double pitch = region.getCheckedOrDefault<double>("pitch", 1.0, [](double p) { return p >= 1 && p <= 3; },
+                                                            "a lattice pitch in [1, 3] grain diameters (hexagonal packing)");
     const long count = region.getCheckedOrDefault<label>("count", 0, [](label n) { return n >= 0; }, "a grain count >= 0 (0: as many as fit)");
     const unsigned seed = unsigned(region.getOrDefault<label>("seed", 1));
     const double rho = region.getChecked<double>("density", positive, "a grain density > 0 (kg/m^3)");
@@ -253,7 +257,7 @@ void ParticleGenerator<Dim>::makeGrains(const Dictionary& region, const Shape<Di
     GrainPoints<Dim> grains;
     try
     {
-        grains = packGrains(shape, packing, maxD, diameter, count, seed, up);
+        grains = packGrains(shape, packing, maxD, diameter, count, seed, up, pitch);
     }
     catch (const FatalError& e)
     {
