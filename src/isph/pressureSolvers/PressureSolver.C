@@ -108,6 +108,10 @@ private:
 //   3D  20k rows: diagonal 0.050 s, BoomerAMG 0.126 s; 100k: diagonal 0.99 s, BoomerAMG 1.21 s
 // so BoomerAMG from 2000 rows in 2D and, where diagonal-CG iterations keep growing as N^(1/3)
 // while multigrid stays at ~10, from 200k rows in 3D; a diagonal preconditioner below.
+// Those 3D figures are of still water. Where the coefficients jump (a 3D gate collapse: porosity
+// 0.38 beside clear water) diagonal CG took 93 iterations and 0.67 s per solve at 12k rows,
+// BoomerAMG 9 and 0.066 s: once a 3D diagonal solve needs more than maxDiagonalIterations, multigrid
+// takes over for the rest of the run.
 // The dimension shows in the nonzeros per row (about 20 in 2D, 75 in 3D).
 class AutoSolver : public PressureSolver
 {
@@ -117,7 +121,7 @@ public:
     {
         const double perRow = A.rows() > 0 ? double(A.nonZeros()) / double(A.rows()) : 0;
         const bool threeD = perRow > 40;
-        const bool multigrid = A.rows() >= (threeD ? 200000 : 2000);
+        const bool multigrid = stiff_ || A.rows() >= (threeD ? 200000 : 2000);
         std::unique_ptr<PressureSolver>& s = multigrid ? amg_ : diagonal_;
         if (!s)
         {
@@ -126,12 +130,16 @@ public:
                 s = std::make_unique<IterativeSolver<Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
                                                                               Eigen::DiagonalPreconditioner<double>>>>(dict_, "PCG");
         }
-        return s->solve(A, b, x);
+        SolverPerformance p = s->solve(A, b, x);
+        if (threeD && !multigrid && p.iterations > maxDiagonalIterations) stiff_ = true;
+        return p;
     }
 
 private:
+    static constexpr long maxDiagonalIterations = 50;
     Dictionary dict_;
     std::unique_ptr<PressureSolver> diagonal_, amg_;
+    bool stiff_ = false;
 };
 
 }  // namespace
