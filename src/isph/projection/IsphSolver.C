@@ -252,19 +252,38 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             surface[i] = ratio < settings_.freeSurfaceThreshold ? 1.0 : 0.0;
         }
         pinFloatingClusters(kernel, surface);
-        row_.assign(nf, -1);
-        long rows = 0;
-        for (std::size_t i = 0; i < nf; ++i)
-            if (surface[i] == 0) row_[i] = rows++;
-        nSurface_ = nf - std::size_t(rows);
-        triplets_.clear();
+        // One row per water particle, free-surface rows decoupled (p = 0): the system keeps its
+        // size while the surface changes, so BoomerAMG keeps its hierarchy until the iterations
+        // grow (rebuildFactor) instead of setting up anew every step. Measured on the gate
+        // collapse (3 mm, 0.05 s, 2 cores): 12.2 iterations per solve instead of 10.3 and the same
+        // time per solve within the machine's noise; the rows' order is the particles'.
+        const long rows = long(nf);
+        nSurface_ = 0;
+        for (std::size_t i = 0; i < nf; ++i) nSurface_ += surface[i] > 0 ? 1 : 0;
         rhs_.setZero(rows);
         pressure_.resize(rows);
         const double alpha = settings_.densityRelaxation;
-        for (std::size_t i = 0; i < nf; ++i)
+        // The surface rows' diagonal, on the scale of the others so that the solver's
+        // preconditioners see a uniform diagonal: 2 d |A_lattice| in clear water.
+        const double surfaceDiagonal = -laplacianScale_ * 2 * V * kernel.dWdr(dx_) / dx_ * 2 * Dim;
+        // Rows in parallel, each into its own slot of the scratch arrays (its pairs and the
+        // diagonal at most: offset begin(i) + i), then packed into the matrix's CSR arrays.
+        rowEntries_.resize(pairs_.neighbours.size() + nf);
+        rowLength_.resize(nf);
+#pragma omp parallel for schedule(static)
+        for (long li = 0; li < long(nf); ++li)
         {
-            const long ri = row_[i];
-            if (ri < 0) continue;
+            const std::size_t i = std::size_t(li);
+            const long ri = li;
+            std::pair<int, double>* row = rowEntries_.data() + pairs_.begin(i) + i;
+            int length = 0;
+            if (surface[i] > 0)
+            {
+                row[length++] = {int(i), surfaceDiagonal};
+                rowLength_[i] = length;
+                pressure_[ri] = 0;
+                continue;
+            }
             double diagonal = 0, divergence = 0, wallFlux = 0;
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
             {
@@ -291,7 +310,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                     divergence += porous ? volume_[j] * (eps[j] * uStar_[j] - eps[i] * uStar_[i]).dot(gradW)
                                          : volume_[j] * (uStar_[j] - uStar_[i]).dot(gradW);
                     diagonal -= A;
-                    if (row_[j] >= 0) triplets_.emplace_back(ri, row_[j], A);
+                    if (surface[j] == 0) row[length++] = {int(j), A};
                 }
                 else
                 {
@@ -307,7 +326,14 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 }
             }
             if (diagonal <= 0) diagonal = 1;  // isolated from other water: keep the row regular
-            triplets_.emplace_back(ri, ri, diagonal);
+            row[length++] = {int(i), diagonal};
+            // Columns in order, a periodic image of the same neighbour merged.
+            std::sort(row, row + length, [](const auto& a, const auto& b) { return a.first < b.first; });
+            int merged = 0;
+            for (int k = 0; k < length; ++k)
+                if (merged > 0 && row[merged - 1].first == row[k].first) row[merged - 1].second += row[k].second;
+                else row[merged++] = row[k];
+            rowLength_[i] = merged;
             // Moving grains: div(eps u) = -d eps/dt (water leaves where grains gather).
             if (porosityRate_) divergence += (*porosityRate_)[i];
             const double source = divergence / dt + (porous ? eps[i] : 1.0) * alpha * (1 - densityRatio_[i]) / (dt * dt);
@@ -315,7 +341,21 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             pressure_[ri] = p[i];
         }
         matrix_.resize(rows, rows);
-        matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+        int* outer = matrix_.outerIndexPtr();
+        outer[0] = 0;
+        for (std::size_t i = 0; i < nf; ++i) outer[i + 1] = outer[i] + rowLength_[i];
+        matrix_.resizeNonZeros(outer[nf]);
+#pragma omp parallel for schedule(static)
+        for (long li = 0; li < long(nf); ++li)
+        {
+            const std::size_t i = std::size_t(li);
+            const std::pair<int, double>* row = rowEntries_.data() + pairs_.begin(i) + i;
+            for (int k = 0; k < rowLength_[i]; ++k)
+            {
+                matrix_.innerIndexPtr()[outer[i] + k] = row[k].first;
+                matrix_.valuePtr()[outer[i] + k] = row[k].second;
+            }
+        }
     }
     {
         PhaseTimers::Scope s(timers_, tSolve_);
@@ -336,7 +376,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         // Water in these flows does not sustain tension: a negative pressure (a thin tongue of
         // water leaving a wall, a front tip beside the floor) is cut to zero, or it pulls those
         // few particles apart (measured: -7500 Pa at a dam-break tip, then blow-up).
-        for (std::size_t i = 0; i < nf; ++i) p[i] = row_[i] >= 0 ? pressure_[row_[i]] : 0.0;
+        const auto& surface = fluid_.template field<scalar>("freeSurface");
+        for (std::size_t i = 0; i < nf; ++i) p[i] = surface[i] == 0 ? pressure_[long(i)] : 0.0;
         // A pinned cluster (no free surface) has a free pressure level: lift it so that its
         // lowest pressure is zero, so that the cut below does not change its gradients.
         if (!pinned_.empty())
