@@ -1,5 +1,5 @@
-"""Gate collapse (Sun, Sakai & Yamada 2013): from the VTK series of every run of this case (the
-case itself at 3 mm water spacing, and fine/ at 2 mm if Allrun made it), writes
+"""Gate collapse (Sun, Sakai & Yamada 2013): from the VTK series of every run of a case (the
+case itself, and fine/ if Allrun made it; 2D, or 3D with y up, gateCollapse3D), writes
 postProcessing/gateCollapse/
     fronts_<run>.csv     t, water front, bead front [m], beads above the water, airborne ones
     fronts.png           both fronts against t for every run
@@ -58,6 +58,13 @@ def above_water(water_x, bead_x, contacts, width):
     return int(above.sum()), int((above & (contacts == 0)).sum())
 
 
+def tank(case_dir):
+    """Length and height of the tank: the `max` corner of createParticlesDict's tank region."""
+    text = (case_dir / "system" / "createParticlesDict").read_text()
+    corner = re.search(r"^\s*tank\b.*?\bmax\s+\(\s*([0-9.eE+-]+)\s+([0-9.eE+-]+)", text, re.M | re.S)
+    return float(corner.group(1)), float(corner.group(2))
+
+
 def spacing(case_dir):
     text = (case_dir / "system" / "createParticlesDict").read_text()
     return float(re.search(r"^spacing\s+([0-9.eE+-]+)", text, re.M).group(1))
@@ -87,6 +94,7 @@ def analyse(case_dir):
     return dx, np.array(rows), frames, len(water[-1][1]["position"]), len(b["position"])
 
 
+length, height = tank(case)
 runs = [("base", case)] + ([("fine", case / "fine")] if (case / "fine" / "log.isphDem").exists() else [])
 results = {}
 for name, case_dir in runs:
@@ -101,7 +109,7 @@ for name, (dx, rows, *_rest) in results.items():
     style = "-" if name == "base" else "--"
     ax.plot(rows[:, 0], rows[:, 1], "b" + style, label=f"water front, {1e3 * dx:g} mm")
     ax.plot(rows[:, 0], rows[:, 2], color="saddlebrown", linestyle=style, label=f"bead front, {1e3 * dx:g} mm")
-ax.axhline(0.6, color="grey", lw=0.8)
+ax.axhline(length, color="grey", lw=0.8)
 ax.set_xlabel("t [s]"); ax.set_ylabel("front x [m]"); ax.legend(); ax.grid(alpha=0.3)
 ax.set_title("Gate collapse: water and glass beads (d = 2.7 mm)")
 fig.tight_layout(); fig.savefig(out / "fronts.png", dpi=120); plt.close(fig)
@@ -111,7 +119,8 @@ for ts, (xw, xb) in sorted(frames.items()):
     fig, ax = plt.subplots(figsize=(8, 3.6))
     ax.scatter(xw[:, 0], xw[:, 1], s=1.5, color="tab:blue", label="water", linewidths=0)
     ax.scatter(xb[:, 0], xb[:, 1], s=1.5, color="saddlebrown", label="beads", linewidths=0)
-    ax.set_xlim(-0.01, 0.61); ax.set_ylim(-0.01, 0.35); ax.set_aspect("equal")
+    margin = length / 60
+    ax.set_xlim(-margin, length + margin); ax.set_ylim(-margin, 0.78 * height + margin); ax.set_aspect("equal")
     ax.set_title(f"t = {ts:g} s"); ax.legend(loc="upper right", markerscale=6)
     fig.tight_layout(); fig.savefig(out / f"snapshot_{ts:g}.png", dpi=120); plt.close(fig)
 
