@@ -3,8 +3,8 @@
 //     dragModel       DiFelice;   // DiFelice | Gidaspow | Stokes | transmissive (DragModel.H)
 //     couplingLength  3;          // h_c, the kernel support of porosity and exchange, in largest
 //                                 // grain diameters (>= 2: a kernel must hold tens of grains)
-//     minPorosity     0.3;        // floor of the porosity from grains (below a dense pack's only
-//                                 // drained pores: GrainPorosity.H)
+//     minPorosity     0.2;        // floor of the porosity from grains: set it just below the bed's
+//                                 // (below a dense pack's only drained pores: doc/coupling.md)
 //     coupling        twoWay;     // twoWay | oneWay: the water feels nothing of the grains (no
 //                                 // porosity, no reaction): dilute grains, and the single-grain
 //                                 // verification, whose ODE assumes undisturbed water
@@ -27,7 +27,7 @@ struct CouplingSettings
 {
     Dictionary dict;               // the file, for the drag model's selection
     double couplingLengthRatio = 3;
-    double minPorosity = 0.3;
+    double minPorosity = 0.2;
     bool pressureGradientForce = true;
     bool archimedesBuoyancy = false;
     bool twoWay = true;

@@ -118,3 +118,19 @@ TEST(CoupledMomentum, ExchangeAndContactsConserveTheTotal)
     EXPECT_GT(contacts, 0u);  // the blocks met: contacts were part of it
     EXPECT_LT(worst, 1e-10);
 }
+
+// A porosity floor above the bed's own porosity (hexagonal slab spheres: 0.395) would clamp the
+// whole bed: refused at the fresh start, naming the file and the entry.
+TEST(CoupledMomentum, FloorAboveTheBedsPorosityIsRefused)
+{
+    const auto dir = test::scratchDirectory("coupledFloor");
+    std::filesystem::create_directories(dir / "constant");
+    std::ofstream(dir / "constant" / "couplingProperties") << "dragModel DiFelice;\ncouplingLength 3;\nminPorosity 0.45;\n";
+    ParticleSet<2> w = water();
+    ParticleSet<2> g = grains();
+    PhaseTimers timers;
+    SphDemCoupling<2> coupling(dir, g, rho, nu, Vector2::Zero(), timers);
+    const std::string e = test::errorOf([&] { coupling.fillPores(w, g); });
+    EXPECT_NE(e.find("couplingProperties"), std::string::npos) << e;
+    EXPECT_NE(e.find("minPorosity 0.45 lies above the grains' porosity"), std::string::npos) << e;
+}

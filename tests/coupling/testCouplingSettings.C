@@ -24,7 +24,7 @@ TEST(CouplingSettings, DefaultsAndRefusals)
 {
     const CouplingSettings s = parse("dragModel DiFelice;");
     EXPECT_EQ(s.couplingLengthRatio, 3);
-    EXPECT_EQ(s.minPorosity, 0.3);
+    EXPECT_EQ(s.minPorosity, 0.2);
     EXPECT_TRUE(s.pressureGradientForce);
     EXPECT_FALSE(s.archimedesBuoyancy);
     const std::string twice = errorOf([] { parse("dragModel DiFelice; forces { buoyancy yes; }"); });

@@ -133,3 +133,50 @@ TEST(PressureSolvers, boomerAmgKeepsItsHierarchyAcrossSteps)
     EXPECT_TRUE(base->solve(smaller, VectorX::Ones(smaller.rows()), x).converged);
     EXPECT_EQ(amg->setups(), before + 1);
 }
+
+// PCG auto in 3D (over 40 nonzeros per coupled row): diagonal CG while it needs at most 50
+// iterations, BoomerAMG from the solve that needs more, for the rest of the run. The system: a
+// 14^3 lattice coupled to every site within 2.6 spacings (72 neighbours, as an SPH pressure
+// matrix), coefficients varying by 1e4 from site to site (porosity and resistance), free only at
+// one face (the free surface) so that diagonal CG needs far more than 50 iterations.
+TEST(PressureSolvers, autoTakesMultigridWhenDiagonalCgStruggles3D)
+{
+    const int n = 14;
+    const auto id = [n](int i, int j, int k) { return (i * n + j) * n + k; };
+    std::vector<double> coefficient(std::size_t(n * n * n));
+    for (std::size_t q = 0; q < coefficient.size(); ++q) coefficient[q] = std::pow(10.0, 4 * std::sin(1.7 * double(q) * double(q)) / 2);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (int k = 0; k < n; ++k)
+            {
+                const double ci = coefficient[std::size_t(id(i, j, k))];
+                double diagonal = i == n - 1 ? ci : 0.0;  // the free face: p = 0 beyond it
+                for (int a = -2; a <= 2; ++a)
+                    for (int b = -2; b <= 2; ++b)
+                        for (int c = -2; c <= 2; ++c)
+                        {
+                            const double r = std::sqrt(double(a * a + b * b + c * c));
+                            if (r == 0 || r > 2.6 || i + a < 0 || i + a >= n || j + b < 0 || j + b >= n || k + c < 0 || k + c >= n) continue;
+                            const double cj = coefficient[std::size_t(id(i + a, j + b, k + c))];
+                            const double w = 2 * ci * cj / (ci + cj) / (r * r);
+                            t.emplace_back(id(i, j, k), id(i + a, j + b, k + c), -w);
+                            diagonal += w;
+                        }
+                t.emplace_back(id(i, j, k), id(i, j, k), diagonal);
+            }
+    SparseMatrix A(n * n * n, n * n * n);
+    A.setFromTriplets(t.begin(), t.end());
+    const VectorX b = VectorX::Ones(A.rows());
+    const auto s = solver("solver PCG; preconditioner auto; tolerance 1e-10; maxIter 2000;");
+    VectorX x = VectorX::Zero(b.size());
+    const SolverPerformance first = s->solve(A, b, x);
+    EXPECT_EQ(first.solverName, "PCG");
+    EXPECT_GT(first.iterations, 50);
+    x.setZero();
+    const SolverPerformance second = s->solve(A, b, x);
+    EXPECT_EQ(second.solverName, "PCG(BoomerAMG)");
+    EXPECT_TRUE(second.converged);
+    EXPECT_LT(second.iterations, first.iterations);
+    std::cout << "diagonal CG " << first.iterations << " iterations, then BoomerAMG " << second.iterations << "\n";
+}

@@ -62,6 +62,9 @@ def tank(case_dir):
     """Length and height of the tank: the `max` corner of createParticlesDict's tank region."""
     text = (case_dir / "system" / "createParticlesDict").read_text()
     corner = re.search(r"^\s*tank\b.*?\bmax\s+\(\s*([0-9.eE+-]+)\s+([0-9.eE+-]+)", text, re.M | re.S)
+    if not corner:
+        sys.exit(f"{case_dir / 'system' / 'createParticlesDict'}: expected a region 'tank' whose geometry's max starts "
+                 "with two numbers (length height)")
     return float(corner.group(1)), float(corner.group(2))
 
 

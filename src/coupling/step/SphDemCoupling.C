@@ -59,11 +59,23 @@ std::size_t SphDemCoupling<Dim>::fillPores(ParticleSet<Dim>& water, const Partic
     auto& eps = water.template addField<scalar>("porosity", 1.0);
     porosity_.fromLattice(water, grains, rho_, eps);
     auto& m = water.template field<scalar>("mass");
-    std::size_t inside = 0;
+    std::size_t inside = 0, atFloor = 0;
     for (std::size_t a = 0; a < water.size(); ++a)
     {
         m[a] *= eps[a];
         if (eps[a] < 1) ++inside;
+        if (eps[a] <= settings_.minPorosity) ++atFloor;
+    }
+    // A floor above the bed's own porosity would clamp the whole bed (its drag and volumes wrong
+    // everywhere), not only drained pores.
+    if (atFloor > inside / 10)
+    {
+        const Entry* e = settings_.dict.find("minPorosity");
+        std::ostringstream os;
+        os << "the porosity floor minPorosity " << settings_.minPorosity << " lies above the grains' porosity: " << atFloor
+           << " of the " << inside << " water particles in the bed start at the floor. Set minPorosity just below the bed's porosity"
+           << " (a close-packed FCC bed has 0.26; createParticlesDict's pitch loosens a hexagonal pack)";
+        throw FatalError(settings_.dict.file(), e ? e->line : 0, os.str());
     }
     return inside;
 }

@@ -108,31 +108,37 @@ private:
 //   3D  20k rows: diagonal 0.050 s, BoomerAMG 0.126 s; 100k: diagonal 0.99 s, BoomerAMG 1.21 s
 // so BoomerAMG from 2000 rows in 2D and, where diagonal-CG iterations keep growing as N^(1/3)
 // while multigrid stays at ~10, from 200k rows in 3D; a diagonal preconditioner below.
-// Those 3D figures are of still water. Where the coefficients jump (a 3D gate collapse: porosity
-// 0.38 beside clear water) diagonal CG took 93 iterations and 0.67 s per solve at 12k rows,
-// BoomerAMG 9 and 0.066 s: once a 3D diagonal solve needs more than maxDiagonalIterations, multigrid
-// takes over for the rest of the run.
-// The dimension shows in the nonzeros per row (about 20 in 2D, 75 in 3D).
+// Those 3D figures are of still water. Where the coefficients jump (a 3D gate collapse at half the
+// tutorial's size, 12 300 water particles at porosity 0.38 beside clear water) diagonal CG took 93
+// iterations and 0.67 s per solve, BoomerAMG 9 and 0.066 s: once a 3D diagonal solve needs more
+// than maxDiagonalIterations (or fails), multigrid takes it over and keeps the rest of the run.
+// The dimension shows in the nonzeros per row (about 20 in 2D, 75 in 3D); both it and the size
+// count the coupled rows only (a free-surface row holds its diagonal alone).
 class AutoSolver : public PressureSolver
 {
 public:
     explicit AutoSolver(const Dictionary& d) : dict_(d) { readControls(d); }
     SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) override
     {
-        const double perRow = A.rows() > 0 ? double(A.nonZeros()) / double(A.rows()) : 0;
+        long coupled = 0;
+        for (long r = 0; r < A.rows(); ++r) coupled += A.outerIndexPtr()[r + 1] - A.outerIndexPtr()[r] > 1 ? 1 : 0;
+        const double perRow = coupled > 0 ? double(A.nonZeros() - (A.rows() - coupled)) / double(coupled) : 0;
         const bool threeD = perRow > 40;
-        const bool multigrid = stiff_ || A.rows() >= (threeD ? 200000 : 2000);
-        std::unique_ptr<PressureSolver>& s = multigrid ? amg_ : diagonal_;
-        if (!s)
+        const bool multigrid = stiff_ || coupled >= (threeD ? 200000 : 2000);
+        if (!multigrid)
         {
-            if (multigrid) s = std::make_unique<HypreAmgSolver>(dict_);
-            else
-                s = std::make_unique<IterativeSolver<Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
-                                                                              Eigen::DiagonalPreconditioner<double>>>>(dict_, "PCG");
+            if (!diagonal_)
+                diagonal_ = std::make_unique<IterativeSolver<Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
+                                                                                      Eigen::DiagonalPreconditioner<double>>>>(dict_, "PCG");
+            if (threeD) guess_ = x;
+            SolverPerformance p = diagonal_->solve(A, b, x);
+            if (!threeD || (p.converged && p.iterations <= maxDiagonalIterations)) return p;
+            stiff_ = true;
+            if (p.converged) return p;
+            x = guess_;  // diagonal CG gave up: multigrid solves this one too
         }
-        SolverPerformance p = s->solve(A, b, x);
-        if (threeD && !multigrid && p.iterations > maxDiagonalIterations) stiff_ = true;
-        return p;
+        if (!amg_) amg_ = std::make_unique<HypreAmgSolver>(dict_);
+        return amg_->solve(A, b, x);
     }
 
 private:
@@ -140,6 +146,7 @@ private:
     Dictionary dict_;
     std::unique_ptr<PressureSolver> diagonal_, amg_;
     bool stiff_ = false;
+    VectorX guess_;
 };
 
 }  // namespace

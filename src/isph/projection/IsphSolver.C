@@ -263,8 +263,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         rhs_.setZero(rows);
         pressure_.resize(rows);
         const double alpha = settings_.densityRelaxation;
-        // The surface rows' diagonal, on the scale of the others so that the solver's
-        // preconditioners see a uniform diagonal: 2 d |A_lattice| in clear water.
+        // The surface rows' diagonal (any positive value gives p = 0 there): of the order of the
+        // others', 2 d times a nearest lattice neighbour's coefficient, for the multigrid's sake.
         const double surfaceDiagonal = -laplacianScale_ * 2 * V * kernel.dWdr(dx_) / dx_ * 2 * Dim;
         // Rows in parallel, each into its own slot of the scratch arrays (its pairs and the
         // diagonal at most: offset begin(i) + i), then packed into the matrix's CSR arrays.

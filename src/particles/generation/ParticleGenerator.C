@@ -247,6 +247,8 @@ void ParticleGenerator<Dim>::makeGrains(const Dictionary& region, const Shape<Di
     // 0.38 for glass beads); a pitch above 1 spaces its sites to a bed's porosity.
     const double pitch = region.getCheckedOrDefault<double>("pitch", 1.0, [](double p) { return p >= 1 && p <= 3; },
                                                             "a lattice pitch in [1, 3] grain diameters (hexagonal packing)");
+    if (packing != GrainPacking::hexagonal && region.found("pitch"))
+        throw FatalError(region.file(), region.find("pitch")->line, region.where("pitch") + ": pitch applies to packing hexagonal only");
     const long count = region.getCheckedOrDefault<label>("count", 0, [](label n) { return n >= 0; }, "a grain count >= 0 (0: as many as fit)");
     const unsigned seed = unsigned(region.getOrDefault<label>("seed", 1));
     const double rho = region.getChecked<double>("density", positive, "a grain density > 0 (kg/m^3)");

@@ -4,8 +4,7 @@ Lift-off: the held bed's centre must stay within 0.1 d of where it started, the 
 rise by more than one diameter (the criterion Delta p / L > (1 - eps)(rho_s - rho_f) g, as the
 water's momentum balance over the period states it).
 Ergun: in the held bed's interior (farther than the coupling length h_c = 3d from the walls and
-the bed's ends) the frictional pressure gradient read from the water's pressure as an
-experiment's pressure taps would,
+the bed's ends) the frictional pressure gradient from the slope of the water's pressure there,
     dp/L = -dp/dy - G_y - rho g        (G_y the imposed mean gradient),
 against Ergun's for the measured superficial velocity U = <eps v_y> and porosity eps there,
     dp/L = 150 mu (1 - eps)^2 U / (eps^3 d^2) + 1.75 rho (1 - eps) U^2 / (eps^3 d),
@@ -19,6 +18,12 @@ corrected gradient, which would read the slope exactly, blows up in this flow (m
 max |U| 4500 m/s by 0.11 s without shifting, 1.5 m/s and rising with densityRelaxation 0.1).
 The bound here is therefore 30%: it still catches a drag off by its own order (a transmissive
 drag without its 1/(1 - eps) is 40% low, a buoyancy counted twice lifts the held bed).
+Reported besides (no bound), the same gradient two other ways, over the bed's equivalent length
+L = N V_s / (W (1 - eps)):
+- taps: the mean pressures of two bands of clear water (two spacings thick) h_c beyond the bed's
+  ends, as a permeameter's pressure taps read them, dp/L = ((p_below - p_above) - (G_y + rho g)(y_above - y_below)) / L;
+- momentum: the water's momentum over the period, dp/L = -(G_y + rho g) H / L (H the period),
+  which counts the side walls' friction as bed drag.
 """
 import os
 import sys
@@ -32,35 +37,44 @@ sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import sphdemPost  # noqa: E402
 
 rho, nu, g, d, rho_s = 1000.0, 1e-6, 9.81, 2.7e-3, 2500.0
-width, hc = 0.06, 3 * 2.7e-3
+width, hc, dx = 0.06, 3 * 2.7e-3, 3e-3  # the water's width between the walls (createParticlesDict)
 case = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 
 
-def mean_gradient(run):
+def domain_entry(run, key):
+    """The second component of a vector entry of constant/domainProperties."""
     text = (case / run / "constant" / "domainProperties").read_text()
-    return float(text.split("meanPressureGradient")[1].split(")")[0].split()[-1])
+    return float(text.split(key)[1].split(")")[0].split()[-1])
 
 
 def bed_centre(run):
-    return [(t, data["position"][:, 1].mean(), data["position"][:, 1].min(), data["position"][:, 1].max())
+    return [(t, data["position"][:, 1].mean(), data["position"][:, 1].min(), data["position"][:, 1].max(), len(data["position"]))
             for t, data in sphdemPost.series(case / run, "beads")]
 
 
 failed = False
-G = mean_gradient("held")
-beds = {t: (lo, hi) for t, _, lo, hi in bed_centre("held")}
+G = domain_entry("held", "meanPressureGradient")
+period = domain_entry("held", "max") - domain_entry("held", "min")  # periodic in y
+held_history = bed_centre("held")
+beds = {t: (lo, hi, n) for t, _, lo, hi, n in held_history}
 rows = []
 for t, w in sphdemPost.series(case / "held", "water"):
-    lo, hi = beds[min(beds, key=lambda s: abs(s - t))]
-    x, y = w["position"][:, 0], w["position"][:, 1]
-    inside = (x > hc) & (x < width - hc) & (y > lo + hc) & (y < hi - hc)
+    lo, hi, n_beads = beds[min(beds, key=lambda s: abs(s - t))]
+    x, y, p = w["position"][:, 0], w["position"][:, 1], w["p"]
+    core = (x > hc) & (x < width - hc)
+    inside = core & (y > lo + hc) & (y < hi - hc)
     eps = w["porosity"][inside]
     U = np.mean(eps * w["U"][inside, 1])
-    slope = np.polyfit(y[inside], w["p"][inside], 1)[0]
-    rows.append((t, U, eps.mean(), -slope - G - rho * g))
+    slope = np.polyfit(y[inside], p[inside], 1)[0]
+    length = n_beads * np.pi * d**2 / 6 / (width * (1 - eps.mean()))
+    below = core & (y > lo - d / 2 - hc - 2 * dx) & (y < lo - d / 2 - hc)
+    above = core & (y > hi + d / 2 + hc) & (y < hi + d / 2 + hc + 2 * dx)
+    taps = ((p[below].mean() - p[above].mean()) - (G + rho * g) * (y[above].mean() - y[below].mean())) / length
+    rows.append((t, U, eps.mean(), -slope - G - rho * g, taps, -(G + rho * g) * period / length))
 rows = np.array(rows)
 late = rows[rows[:, 0] >= rows[-1, 0] / 2]
 U, eps, measured = late[:, 1].mean(), late[:, 2].mean(), late[:, 3].mean()
+taps, momentum = late[:, 4].mean(), late[:, 5].mean()
 spread = late[:, 3].std() / np.sqrt(len(late))  # standard error of the mean over the write times
 ergun = 150 * rho * nu * (1 - eps) ** 2 * U / (eps**3 * d**2) + 1.75 * rho * (1 - eps) * U**2 / (eps**3 * d)
 # The flow's change over the second half, from a straight-line fit of U (single write times are noisy).
@@ -70,6 +84,8 @@ threshold = (1 - eps) * (rho_s - rho) * g
 print(f"held bed interior: eps {eps:.4f}, U {1e3 * U:.3f} mm/s (change over the second half {100 * drift:.2f}%)")
 print(f"  frictional gradient {measured:.0f} +- {spread:.0f} Pa/m ({len(late)} write times), Ergun {ergun:.0f} Pa/m: {100 * (measured / ergun - 1):+.2f}% "
       f"({measured / threshold:.2f} of the fluidisation gradient {threshold:.0f} Pa/m)")
+print(f"  the same from the taps {taps:.0f} +- {late[:, 4].std() / np.sqrt(len(late)):.0f} Pa/m ({100 * (taps / ergun - 1):+.2f}%), "
+      f"from the momentum {momentum:.0f} Pa/m ({100 * (momentum / ergun - 1):+.2f}%)")
 if drift > 0.05:
     print("FAILED: the held flow is not steady")
     failed = True
@@ -77,7 +93,7 @@ if abs(measured / ergun - 1) > 0.30:
     print("FAILED: frictional gradient off Ergun's by more than 30%")
     failed = True
 for run, must_lift in (("held", False), ("lifted", True)):
-    history = bed_centre(run)
+    history = held_history if run == "held" else bed_centre(run)
     rise = (history[-1][1] - history[0][1]) / d
     print(f"{run}: bed centre moved {rise:+.3f} d by t = {history[-1][0]:.3f} s")
     if must_lift and rise < 1:
