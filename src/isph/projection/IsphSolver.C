@@ -252,38 +252,30 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             surface[i] = ratio < settings_.freeSurfaceThreshold ? 1.0 : 0.0;
         }
         pinFloatingClusters(kernel, surface);
-        // One row per water particle, free-surface rows decoupled (p = 0): the system keeps its
-        // size while the surface changes, so BoomerAMG keeps its hierarchy until the iterations
-        // grow (rebuildFactor) instead of setting up anew every step. Measured on the gate
-        // collapse (3 mm, 0.05 s, 2 cores): 12.2 iterations per solve instead of 10.3 and the same
-        // time per solve within the machine's noise; the rows' order is the particles'.
-        const long rows = long(nf);
-        nSurface_ = 0;
-        for (std::size_t i = 0; i < nf; ++i) nSurface_ += surface[i] > 0 ? 1 : 0;
+        // Rows for the water off the free surface (p = 0 there). Tried and not kept: a row for
+        // every particle, the surface ones decoupled, so that the size stays and BoomerAMG keeps
+        // its hierarchy between steps: over the 2D gate collapse to 1 s the kept hierarchies cost
+        // more iterations than the setups they saved (pressure solve 545 s against 325 s).
+        row_.assign(nf, -1);
+        long rows = 0;
+        for (std::size_t i = 0; i < nf; ++i)
+            if (surface[i] == 0) row_[i] = rows++;
+        nSurface_ = nf - std::size_t(rows);
         rhs_.setZero(rows);
         pressure_.resize(rows);
         const double alpha = settings_.densityRelaxation;
-        // The surface rows' diagonal (any positive value gives p = 0 there): of the order of the
-        // others', 2 d times a nearest lattice neighbour's coefficient, for the multigrid's sake.
-        const double surfaceDiagonal = -laplacianScale_ * 2 * V * kernel.dWdr(dx_) / dx_ * 2 * Dim;
         // Rows in parallel, each into its own slot of the scratch arrays (its pairs and the
         // diagonal at most: offset begin(i) + i), then packed into the matrix's CSR arrays.
         rowEntries_.resize(pairs_.neighbours.size() + nf);
-        rowLength_.resize(nf);
+        rowLength_.assign(nf, 0);
 #pragma omp parallel for schedule(static)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
-            const long ri = li;
+            const long ri = row_[i];
+            if (ri < 0) continue;
             std::pair<int, double>* row = rowEntries_.data() + pairs_.begin(i) + i;
             int length = 0;
-            if (surface[i] > 0)
-            {
-                row[length++] = {int(i), surfaceDiagonal};
-                rowLength_[i] = length;
-                pressure_[ri] = 0;
-                continue;
-            }
             double diagonal = 0, divergence = 0, wallFlux = 0;
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
             {
@@ -310,7 +302,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                     divergence += porous ? volume_[j] * (eps[j] * uStar_[j] - eps[i] * uStar_[i]).dot(gradW)
                                          : volume_[j] * (uStar_[j] - uStar_[i]).dot(gradW);
                     diagonal -= A;
-                    if (surface[j] == 0) row[length++] = {int(j), A};
+                    if (row_[j] >= 0) row[length++] = {int(row_[j]), A};
                 }
                 else
                 {
@@ -326,7 +318,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 }
             }
             if (diagonal <= 0) diagonal = 1;  // isolated from other water: keep the row regular
-            row[length++] = {int(i), diagonal};
+            row[length++] = {int(ri), diagonal};
             // Columns in order, a periodic image of the same neighbour merged.
             std::sort(row, row + length, [](const auto& a, const auto& b) { return a.first < b.first; });
             int merged = 0;
@@ -343,17 +335,19 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         matrix_.resize(rows, rows);
         int* outer = matrix_.outerIndexPtr();
         outer[0] = 0;
-        for (std::size_t i = 0; i < nf; ++i) outer[i + 1] = outer[i] + rowLength_[i];
-        matrix_.resizeNonZeros(outer[nf]);
+        for (std::size_t i = 0; i < nf; ++i)
+            if (row_[i] >= 0) outer[row_[i] + 1] = outer[row_[i]] + rowLength_[i];
+        matrix_.resizeNonZeros(outer[rows]);
 #pragma omp parallel for schedule(static)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
+            if (row_[i] < 0) continue;
             const std::pair<int, double>* row = rowEntries_.data() + pairs_.begin(i) + i;
             for (int k = 0; k < rowLength_[i]; ++k)
             {
-                matrix_.innerIndexPtr()[outer[i] + k] = row[k].first;
-                matrix_.valuePtr()[outer[i] + k] = row[k].second;
+                matrix_.innerIndexPtr()[outer[row_[i]] + k] = row[k].first;
+                matrix_.valuePtr()[outer[row_[i]] + k] = row[k].second;
             }
         }
     }
@@ -376,8 +370,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         // Water in these flows does not sustain tension: a negative pressure (a thin tongue of
         // water leaving a wall, a front tip beside the floor) is cut to zero, or it pulls those
         // few particles apart (measured: -7500 Pa at a dam-break tip, then blow-up).
-        const auto& surface = fluid_.template field<scalar>("freeSurface");
-        for (std::size_t i = 0; i < nf; ++i) p[i] = surface[i] == 0 ? pressure_[long(i)] : 0.0;
+        for (std::size_t i = 0; i < nf; ++i) p[i] = row_[i] >= 0 ? pressure_[row_[i]] : 0.0;
         // A pinned cluster (no free surface) has a free pressure level: lift it so that its
         // lowest pressure is zero, so that the cut below does not change its gradients.
         if (!pinned_.empty())

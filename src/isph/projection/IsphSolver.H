@@ -102,7 +102,7 @@ private:
     std::vector<double> kappa_;   // porous zones: 1 / (c_r D), the pressure gradient's weight
     std::vector<double> densityRatio_;     // apparent density / its target (number density / n0 in clear water)
     std::vector<double> volume_;           // m / (eps rho0) of each water particle
-    std::vector<long> nearestWall_;
+    std::vector<long> row_, nearestWall_;  // row_: the pressure row of each water particle (-1: free surface)
     std::vector<int> cluster_;    // water cluster of each particle (-1: free surface)
     std::vector<char> pinned_;     // per cluster: touches no free surface, one particle pinned
     std::vector<double> wallGap_;
