@@ -112,19 +112,16 @@ private:
 // tutorial's size, 12 300 water particles at porosity 0.38 beside clear water) diagonal CG took 93
 // iterations and 0.67 s per solve, BoomerAMG 9 and 0.066 s: once a 3D diagonal solve needs more
 // than maxDiagonalIterations (or fails), multigrid takes it over and keeps the rest of the run.
-// The dimension shows in the nonzeros per row (about 20 in 2D, 75 in 3D); both it and the size
-// count the coupled rows only (a free-surface row holds its diagonal alone).
+// The dimension shows in the nonzeros per row (about 20 in 2D, 75 in 3D).
 class AutoSolver : public PressureSolver
 {
 public:
     explicit AutoSolver(const Dictionary& d) : dict_(d) { readControls(d); }
     SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) override
     {
-        long coupled = 0;
-        for (long r = 0; r < A.rows(); ++r) coupled += A.outerIndexPtr()[r + 1] - A.outerIndexPtr()[r] > 1 ? 1 : 0;
-        const double perRow = coupled > 0 ? double(A.nonZeros() - (A.rows() - coupled)) / double(coupled) : 0;
+        const double perRow = A.rows() > 0 ? double(A.nonZeros()) / double(A.rows()) : 0;
         const bool threeD = perRow > 40;
-        const bool multigrid = stiff_ || coupled >= (threeD ? 200000 : 2000);
+        const bool multigrid = stiff_ || A.rows() >= (threeD ? 200000 : 2000);
         if (!multigrid)
         {
             if (!diagonal_)
