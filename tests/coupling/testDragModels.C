@@ -75,20 +75,24 @@ TEST(DragModels, GidaspowDenseBranchIsTheTransmissiveErgunDrag)
 
 // The water in a volume V of bed feels the resistance eps rho (a + b |u_r|) u_r V (the unified
 // equation per unit water mass times the water's mass); its grains, (1 - eps) V / V_s of them,
-// must carry exactly the opposite force for momentum to balance.
+// must carry exactly the opposite force for momentum to balance. For every closure and grain size
+// (the drag is built from porosity factors at d = 1 and the closures' d-scaling), to round-off.
 TEST(DragModels, TransmissiveDragSumsToTheWatersResistance)
 {
-    const Dictionary porosity = Dictionary::parse("resistanceModel vanGent;", "constant/porosityProperties");
-    const auto closure = ResistanceModel::New(porosity);
-    const auto model = drag("transmissive", "vanGent");
-    const double d = 0.0159, Vs = M_PI / 6 * d * d * d;
-    for (double eps : {0.3, 0.49, 0.7})
+    for (const std::string name : {"Ergun", "vanGent", "Engelund", "Jensen2014"})
     {
-        const double slip = 0.05, ur = eps * slip;
-        const ResistanceCoefficients r = closure->coefficients(eps, d, nu);
-        const double onWater = eps * rho * (r.a + r.b * ur) * ur;  // per unit volume
-        const double onGrains = (1 - eps) / Vs * model->coefficient({eps, d, slip}) * slip;
-        EXPECT_NEAR(onGrains / onWater, 1, 1e-12) << eps;
+        const Dictionary porosity = Dictionary::parse("resistanceModel " + name + ";", "constant/porosityProperties");
+        const auto closure = ResistanceModel::New(porosity);
+        const auto model = drag("transmissive", name);
+        for (double d : {2e-4, 2.7e-3, 0.0159})
+            for (double eps : {0.3, 0.49, 0.7})
+            {
+                const double Vs = M_PI / 6 * d * d * d, slip = 0.05, ur = eps * slip;
+                const ResistanceCoefficients r = closure->coefficients(eps, d, nu);
+                const double onWater = eps * rho * (r.a + r.b * ur) * ur;  // per unit volume
+                const double onGrains = (1 - eps) / Vs * model->coefficient({eps, d, slip}) * slip;
+                EXPECT_NEAR(onGrains / onWater, 1, 1e-12) << name << " d " << d << " eps " << eps;
+            }
     }
 }
 

@@ -2,9 +2,12 @@
 // feels its buoyancy rho g V_s (from -V_s grad p: no separate buoyancy exists to be counted twice),
 // a grain half out of the water about half of it, a grain above the water nothing; the water's
 // velocity is interpolated at the grain; the drag coefficient is the model's, scaled by the wetted
-// fraction; the reaction spread to the water sums to minus the grains' drag to round-off.
+// fraction; walls count as filled space, so a grain on the floor is under water; the transmissive
+// drag summed over a bed, edges included, is the unified equation's resistance on its water; the
+// reaction spread to the water sums to minus the grains' drag to round-off.
 
 #include "exchange/GrainFluidExchange.H"
+#include "porosity/GrainPorosity.H"
 #include "testHelpers.H"
 
 #include <gtest/gtest.h>
@@ -46,6 +49,23 @@ ParticleSet<2> grains(const std::vector<Vector2>& x)
     s.append(x.size());
     s.position() = x;
     return s;
+}
+
+// Three layers of wall particles (3 dx > h_c) under the water's floor and left of its left side,
+// that one rising 4 dx above the water.
+ParticleSet<2> floorAndLeftWall()
+{
+    std::vector<Vector2> x;
+    const int n = int(H / dx);
+    for (int layer = 0; layer < 3; ++layer)
+    {
+        for (int k = -3; k < n; ++k) x.emplace_back((k + 0.5) * dx, -(layer + 0.5) * dx);
+        for (int k = 0; k < n + 4; ++k) x.emplace_back(-(layer + 0.5) * dx, (k + 0.5) * dx);
+    }
+    ParticleSet<2> w("walls", ParticleKind::wall);
+    w.append(x.size());
+    w.position() = x;
+    return w;
 }
 
 std::unique_ptr<DragModel> stokes()
@@ -116,4 +136,79 @@ TEST(GrainFluidExchange, ReactionConservesMomentum)
     for (std::size_t a = 0; a < w.size(); ++a) water += w.field<scalar>("mass")[a] * acceleration[a];
     for (std::size_t i = 0; i < 3; ++i) grain += loads.meanDrag[i] / d;  // the fourth is out of the water
     EXPECT_LT((water + grain).norm(), 1e-12 * grain.norm()) << (water + grain).transpose();
+}
+
+// A grain resting on the floor under water, and one in the corner there, are fully wetted: the
+// walls fill the part of the kernel the water does not (without them the floor grain's wetted
+// fraction is 0.76, and its buoyancy 24% short). One at the surface beside the side wall is
+// half wetted, like one at the surface in open water (bound 2%, the lattice's Shepard error).
+TEST(GrainFluidExchange, WallsCountAsFilledSpace)
+{
+    const ParticleSet<2> w = water(), walls = floorAndLeftWall();
+    const ParticleSet<2> s = grains({Vector2(0.05, d / 2), Vector2(d / 2, d / 2), Vector2(d / 2, H)});
+    const auto model = stokes();
+    GrainFluidExchange<2> exchange(3 * d, *model, rho);
+    GrainLoads<2> loads;
+    exchange.interpolate(w, s, loads);
+    const double withoutWalls = exchange.wettedFraction()[0];
+    exchange.setWalls(&walls, dx * dx);
+    exchange.interpolate(w, s, loads);
+    const auto& theta = exchange.wettedFraction();
+    const double buoyancy = rho * g * M_PI / 6 * d * d * d;
+    std::cout << "wetted fraction on the floor without walls " << withoutWalls << ", with: floor " << theta[0] << ", corner "
+              << theta[1] << ", surface beside the wall " << theta[2] << "; floor grain's force over rho g V_s "
+              << loads.force[0].y() / buoyancy << '\n';
+    EXPECT_LT(withoutWalls, 0.8);
+    EXPECT_NEAR(theta[0], 1, 0.02);
+    EXPECT_NEAR(theta[1], 1, 0.02);
+    EXPECT_NEAR(theta[2], 0.5, 0.02);
+    EXPECT_NEAR(loads.force[0].y() / buoyancy, 1, 0.02);
+}
+
+// The transmissive drag on a block of grains in a uniform seepage (the block's edges inside the
+// water, where the porosity varies within h_c) against the unified equation's resistance on the
+// water, sum_a V_a eps_a rho (a + b u_a) u_a with u_a = eps_a s at each particle's own porosity:
+// the two must agree as a real bed's drag and the resistance of its water are one force. The
+// closure averaged over the water (the exchange) meets it within 0.5% (measured 0.13%: the
+// lattice's Shepard error at the edges). Ergun's closure at the porosity interpolated at each grain
+// is convex-averaged away at the edges (its a ~ (1 - eps)/eps per grain) and falls short by 2.0% on
+// this block of 12 x 14 grains, more on a thinner one: asserted beyond 1%.
+TEST(GrainFluidExchange, TransmissiveDragOverABedIsTheWatersResistance)
+{
+    ParticleSet<2> w = water();
+    std::vector<Vector2> x;
+    for (int k = 0; k < 14; ++k)
+        for (int i = 0; i < 12; ++i) x.emplace_back(0.03 + (i + 0.5 * (k % 2)) * d, 0.03 + k * std::sqrt(3.0) / 2 * d);
+    const ParticleSet<2> s = grains(x);
+    auto& eps = w.addField<scalar>("porosity", 1.0);
+    GrainPorosity<2>(3 * d, 0.2).fromLattice(w, s, rho, eps);
+    const double slip = 0.05;
+    for (std::size_t a = 0; a < w.size(); ++a)
+    {
+        w.field<scalar>("mass")[a] *= eps[a];
+        w.field<Vector2>("U")[a] = Vector2(0, slip);
+    }
+    const Dictionary coupling = Dictionary::parse("dragModel transmissive;", "constant/couplingProperties");
+    const Dictionary porosity = Dictionary::parse("resistanceModel Ergun;", "constant/porosityProperties");
+    const auto model = DragModel::New(coupling, &porosity, rho, nu);
+    const auto closure = ResistanceModel::New(porosity);
+    GrainFluidExchange<2> exchange(3 * d, *model, rho);
+    GrainLoads<2> loads;
+    exchange.interpolate(w, s, loads);
+    double onGrains = 0, atGrainPorosity = 0, onWater = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+    {
+        onGrains += loads.dragCoefficient[i] * slip / d;  // per unit depth
+        atGrainPorosity += exchange.wettedFraction()[i] * model->coefficient({exchange.porosityAtGrains()[i], d, slip}) * slip / d;
+    }
+    for (std::size_t a = 0; a < w.size(); ++a)
+    {
+        const ResistanceCoefficients r = closure->coefficients(std::min(eps[a], 1 - 1e-9), d, nu);
+        const double u = eps[a] * slip, volume = w.field<scalar>("mass")[a] / (eps[a] * rho);
+        onWater += volume * eps[a] * rho * (r.a + r.b * u) * u;
+    }
+    std::cout << "drag on the grains over the resistance on the water: averaged closure " << onGrains / onWater
+              << ", closure at the grains' porosity " << atGrainPorosity / onWater << '\n';
+    EXPECT_NEAR(onGrains / onWater, 1, 0.005);
+    EXPECT_LT(atGrainPorosity / onWater, 0.99);
 }

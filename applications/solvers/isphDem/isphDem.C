@@ -118,6 +118,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         const Dictionary fvSolution = Dictionary::read(caseDir / "system" / "fvSolution");
         isph = std::make_unique<IsphSolver<Dim>>(*water, walls.empty() ? nullptr : &wallSet, isphSettings,
                                                  PressureSolver::New(fvSolution, "p"), timers);
+        if (coupling) coupling->setWalls(walls.empty() ? nullptr : &wallSet, std::pow(isph->spacing(), Dim));
         std::cout << "\nStabilized ISPH: " << water->size() << " water, " << wallSet.size() << " wall particles, spacing "
                   << isph->spacing() << " m, h " << isph->smoothingLength() << " m, densityRelaxation "
                   << isphSettings.densityRelaxation << "\n";

@@ -27,10 +27,15 @@ public:
     std::string name() const override { return "transmissive"; }
     double coefficient(const DragInput& in) const override
     {
-        const double eps = std::min(in.porosity, 1 - dilute);
-        const ResistanceCoefficients r = closure_->coefficients(eps, in.diameter, nu_);
-        // F = eps rho (a + b eps |s|) eps s V_s / (1 - eps), s = v_f - v_s
-        return eps * eps * rho_ * (r.a + r.b * eps * in.slipSpeed) * sphereVolume(in.diameter) / (1 - eps);
+        return separableCoefficient(factors(in.porosity), rho_, in.diameter, in.slipSpeed);
+    }
+    bool separable() const override { return true; }
+    ClosureFactors factors(double porosity) const override
+    {
+        // F = eps rho (a + b eps |s|) eps s V_s / (1 - eps), s = v_f - v_s, with a and b at d = 1.
+        const double eps = std::min(porosity, 1 - dilute);
+        const ResistanceCoefficients r = closure_->coefficients(eps, 1.0, nu_);
+        return {eps * eps * r.a / (1 - eps), eps * eps * eps * r.b / (1 - eps)};
     }
 
 private:
@@ -91,6 +96,11 @@ private:
 };
 
 }  // namespace
+
+double DragModel::separableCoefficient(const ClosureFactors& f, double rho, double d, double s)
+{
+    return rho * sphereVolume(d) * (f.linear / (d * d) + f.quadratic * s / d);
+}
 
 std::vector<std::string> DragModel::names() { return {"DiFelice", "Gidaspow", "Stokes", "transmissive"}; }
 

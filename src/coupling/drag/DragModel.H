@@ -14,7 +14,13 @@
 //     Gidaspow      Gidaspow (1994): Ergun below eps = 0.8, Wen & Yu above,
 //                   C_D = 24/Re (1 + 0.15 Re^0.687) (Re < 1000, else 0.44), Re as Di Felice's.
 //     Stokes        3 pi mu d: one grain in still water at Re << 1 (verification).
-// All are evaluated per grain above the pair loops (one virtual call per grain).
+// The per-grain laws are evaluated at the porosity interpolated at the grain (one virtual call
+// per grain). The transmissive drag is the porous closure acting per unit mixture volume, so it
+// is evaluated where the water is instead: it separates as
+//     beta = rho V_s (A(eps) / d^2 + B(eps) |v_f - v_s| / d)
+// (every closure scales as a ~ nu/d^2, b ~ 1/d), and the exchange averages A and B over the water
+// around the grain, each particle at its own porosity. At a bed's edge eps varies within h_c and
+// A(eps) is convex (Ergun's ~ (1 - eps)/eps), so A at the averaged eps would understate the drag.
 
 #include "dictionary/Dictionary.H"
 #include "resistance/ResistanceModel.H"
@@ -25,6 +31,13 @@
 
 namespace sphdem
 {
+
+// A separable law's porosity factors A, B (above) at one porosity.
+struct ClosureFactors
+{
+    double linear = 0;     // A [m^2/s]
+    double quadratic = 0;  // B [-]
+};
 
 struct DragInput
 {
@@ -44,6 +57,12 @@ public:
 
     virtual std::string name() const = 0;
     virtual double coefficient(const DragInput& in) const = 0;  // beta [kg/s]
+
+    // Separable laws (transmissive) are averaged over the water; the others return false.
+    virtual bool separable() const { return false; }
+    virtual ClosureFactors factors(double /*porosity*/) const { return {}; }
+    // beta from (averaged) factors, for a grain of diameter d at slip speed s.
+    static double separableCoefficient(const ClosureFactors& f, double rho, double d, double s);
 };
 
 }  // namespace sphdem

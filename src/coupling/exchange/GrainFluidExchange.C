@@ -19,6 +19,13 @@ GrainFluidExchange<Dim>::GrainFluidExchange(double couplingLength, const DragMod
 {}
 
 template<int Dim>
+void GrainFluidExchange<Dim>::setWalls(const ParticleSet<Dim>* walls, double volume)
+{
+    walls_ = walls ? walls->position() : std::vector<Vector<Dim>>();
+    wallVolume_ = volume;
+}
+
+template<int Dim>
 void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads)
 {
     const std::size_t nf = water.size(), ng = grains.size();
@@ -30,11 +37,15 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     porosity_.assign(ng, 1.0);
     if (ng == 0 || nf == 0) return;
 
-    // Grains query the water within h_c. The cells span the water; grains beyond it find no
-    // neighbours (the list clamps queries).
+    // Grains query the water and the walls within h_c (the walls fill the kernel where they cut
+    // it: a grain on the floor is under water all the same). The cells span both; grains beyond
+    // them find no neighbours (the list clamps queries).
     const auto& xw = water.position();
-    cells_.build(xw, couplingLength_, enclosingDomain(xw, couplingLength_));
-    buildPairList(grains.position(), xw, cells_, couplingLength_, false, pairs_);
+    all_.resize(nf + walls_.size());
+    std::copy(xw.begin(), xw.end(), all_.begin());
+    std::copy(walls_.begin(), walls_.end(), all_.begin() + long(nf));
+    cells_.build(all_, couplingLength_, enclosingDomain(all_, couplingLength_));
+    buildPairList(grains.position(), all_, cells_, couplingLength_, false, pairs_);
     weights_.assign(pairs_.nPairs(), 0.0);
 
     const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
@@ -47,24 +58,34 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     const auto& v = grains.template field<Vector<Dim>>("U");
     volume_.resize(nf);  // the water's mixture volumes, once per particle
     for (std::size_t a = 0; a < nf; ++a) volume_[a] = m[a] / ((eps ? (*eps)[a] : 1.0) * rho_);
+    const bool separable = drag_.separable();
+    factors_.resize(separable ? nf : 0);
+    for (std::size_t a = 0; a < factors_.size(); ++a) factors_[a] = drag_.factors(eps ? (*eps)[a] : 1.0);
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(ng); ++li)
     {
         const std::size_t i = std::size_t(li);
         const Vector<Dim>& xi = grains.position()[i];
-        double S = 0, porosity = 0;
+        double S = 0, walled = 0, porosity = 0;
         Vector<Dim> velocity = Vector<Dim>::Zero();
+        ClosureFactors closure;
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
         {
             const std::size_t a = pairs_.neighbours[q];
+            if (a >= nf)
+            {
+                walled += wallVolume_ * kernel.W((xi - all_[a]).norm());
+                continue;  // weight 0: walls get no reaction
+            }
             const double w = volume_[a] * kernel.W((xi - xw[a]).norm());
             weights_[q] = w;
             S += w;
             velocity += w * u[a];
             porosity += w * (eps ? (*eps)[a] : 1.0);
+            if (separable) closure.linear += w * factors_[a].linear, closure.quadratic += w * factors_[a].quadratic;
         }
         if (S <= 0) continue;  // out of the water: no fluid force
-        velocity /= S, porosity /= S;
+        velocity /= S, porosity /= S, closure.linear /= S, closure.quadratic /= S;
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q) weights_[q] /= S;
         if (Dim == 2) thickness_[i] = d[i];
         // The pressure gradient by a weighted linear least-squares fit p ~ p0 + G.(x_a - x_i):
@@ -75,6 +96,7 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
         {
             const std::size_t a = pairs_.neighbours[q];
+            if (a >= nf) continue;
             Eigen::Matrix<double, Dim + 1, 1> basis;
             basis << 1.0, xw[a] - xi;
             normal += weights_[q] * basis * basis.transpose();
@@ -86,14 +108,16 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         const Eigen::SelfAdjointEigenSolver<Tensor<Dim>> shape(spread);
         const bool wellShaped = shape.eigenvalues()(0) > 0.1 * shape.eigenvalues()(Dim - 1);
         const Vector<Dim> gradP = wellShaped ? Vector<Dim>(normal.ldlt().solve(rhs).template tail<Dim>()) : Vector<Dim>::Zero();
-        const double theta = std::min(1.0, S), Vs = sphereVolume(d[i]);
+        // The water's share of the kernel's part that is not wall (a grain on the floor: all of it).
+        const double theta = std::min(1.0, S / std::max(1 - walled, S)), Vs = sphereVolume(d[i]), slip = (velocity - v[i]).norm();
         wetted_[i] = theta;
         porosity_[i] = porosity;
         if (forces_.pressureGradient) loads.force[i] -= theta * Vs * gradP;
         if (forces_.buoyancy) loads.force[i] -= theta * rho_ * Vs * forces_.gravity;
         loads.force[i] -= theta * Vs * forces_.meanPressureGradient;  // a periodic flow's drive, not in p
         loads.fluidVelocity[i] = velocity;
-        loads.dragCoefficient[i] = theta * drag_.coefficient({porosity, d[i], (velocity - v[i]).norm()});
+        loads.dragCoefficient[i] = theta * (separable ? DragModel::separableCoefficient(closure, rho_, d[i], slip)
+                                                      : drag_.coefficient({porosity, d[i], slip}));
     }
 }
 
@@ -115,6 +139,7 @@ double GrainFluidExchange<Dim>::spreadReaction(const ParticleSet<Dim>& water, co
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
         {
             const std::size_t a = pairs_.neighbours[q];
+            if (a >= water.size()) continue;  // a wall
             acceleration[a] += weights_[q] * reaction / m[a];
             dragRate_[a] += weights_[q] * beta / m[a];
         }

@@ -1,10 +1,16 @@
 #pragma once
 // The forces between the water and the grains, both ways, with a Wendland C2 kernel of support
 // h_c (the coupling length). At each grain i, over the water particles a within h_c
-// (V_a = m_a / (eps_a rho) their mixture volume, S_i = sum_a V_a W_ia):
-//     wetted fraction   theta_i = min(1, S_i)         (the part of the kernel under water)
+// (V_a = m_a / (eps_a rho) their mixture volume, S_i = sum_a V_a W_ia) and the wall particles w
+// (volume V_w, the water's lattice volume):
+//     wetted fraction   theta_i = min(1, S_i / (1 - sum_w V_w W_iw))
+//                       (the water's share of the kernel's part that is not wall: a grain on the
+//                       floor or at a side wall under water is fully wetted, one at the surface
+//                       beside a wall half)
 //     water velocity    u_i     = sum_a V_a u_a W_ia / S_i
 //     porosity          eps_i   = sum_a V_a eps_a W_ia / S_i
+//                       (the per-grain laws' porosity; the transmissive drag averages its closure
+//                       factors A(eps_a), B(eps_a) the same way instead, see DragModel.H)
 //     pressure gradient grad p_i from a linear least-squares fit of p over those particles,
 //                       weighted by V_a W_ia (exact for linear fields, also where the free surface
 //                       cuts the kernel and the grain lies outside the water)
@@ -42,6 +48,9 @@ class GrainFluidExchange
 public:
     GrainFluidExchange(double couplingLength, const DragModel& drag, double rho, PressureForces<Dim> forces = {});
 
+    // The wall particles (static) and the volume each fills; none by default.
+    void setWalls(const ParticleSet<Dim>* walls, double volume);
+
     // Interpolates the water at the grains and fills the DEM's loads (force, dragCoefficient,
     // fluidVelocity); keeps the weights for spreadReaction.
     void interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads);
@@ -61,8 +70,11 @@ private:
     const DragModel& drag_;
     PressureForces<Dim> forces_;
     std::vector<double> volume_;     // the water's mixture volumes m / (eps rho)
+    std::vector<ClosureFactors> factors_;  // a separable drag's factors at each water particle
+    std::vector<Vector<Dim>> walls_, all_;  // the walls; the water then the walls
+    double wallVolume_ = 0;
     CellList<Dim> cells_;
-    PairList pairs_;                 // grains -> water
+    PairList pairs_;                 // grains -> water and walls (indices >= the water's size)
     std::vector<double> wetted_, porosity_;
     std::vector<double> weights_;    // per grain-water pair: V_a W_ia / S_i
     std::vector<double> thickness_;  // 2D: the slab thickness d of each grain (1 in 3D)

@@ -45,6 +45,10 @@ public:
     // Steps 1-4 over dt. Two-way, `water` must have a porosity field (fillPores, or a restart).
     // Sort the grains (DemSolver::sortByCell) before, not inside: the loads hold their order.
     void advance(ParticleSet<Dim>& water, DemSolver<Dim>& dem, double dt);
+
+    // The static wall particles, each filling `volume` (the water's lattice volume), so that
+    // grains next to walls count as under water.
+    void setWalls(const ParticleSet<Dim>* walls, double volume) { exchange_.setWalls(walls, volume); }
     bool twoWay() const { return settings_.twoWay; }
 
     // For IsphSolver::setCouplingTerms: valid after advance, indexed like the water.

@@ -9,7 +9,8 @@
 //     Engelund (1953)          a = alpha (1-eps)^3/eps^2 nu/d^2, b = beta (1-eps)/eps^3 / d, 780, 1.8
 //     Jensen2014               van Gent's form, alpha 500, beta 2.0 (Jensen, Jacobsen & Christensen 2014)
 //     none                     a = b = 0
-// Where eps = 1 every closure gives zero: clear water.
+// Where eps = 1 every closure gives zero: clear water. Every closure scales with the grain size as
+// a ~ nu/d^2, b ~ 1/d (the transmissive drag relies on it to average them over the water).
 
 #include "dictionary/Dictionary.H"
 
