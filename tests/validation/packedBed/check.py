@@ -1,29 +1,30 @@
 """A packed bed of beads under upward seepage (periodic column, transmissive drag with Ergun's
 closure), driven at 0.9 (held) and 1.1 (lifted) of the drive that fluidises it (Allrun).
-Lift-off: the held bed's centre must stay within 0.1 d of where it started, the lifted one must
+Lift-off: the held bed's centre must not rise by 0.1 d (it may settle into the slack of its pack
+between the side walls, measured 0.07 d, but by less than half a diameter), the lifted one must
 rise by more than one diameter (the criterion Delta p / L > (1 - eps)(rho_s - rho_f) g, as the
 water's momentum balance over the period states it).
-Ergun: in the held bed's interior (farther than the coupling length h_c = 3d from the walls and
-the bed's ends) the frictional pressure gradient from the slope of the water's pressure there,
-    dp/L = -dp/dy - G_y - rho g        (G_y the imposed mean gradient),
-against Ergun's for the measured superficial velocity U = <eps v_y> and porosity eps there,
+Ergun: the held bed's frictional pressure gradient, averaged over the second half of the run
+(every 5 ms), where the flow must be steady (U changing by at most 5%: that moves Ergun's gradient
+by under 10%), against Ergun's for the measured superficial velocity U = <eps v_y> and porosity
+eps of the bed's interior (farther than h_c = 3d from the walls and the bed's ends),
     dp/L = 150 mu (1 - eps)^2 U / (eps^3 d^2) + 1.75 rho (1 - eps) U^2 / (eps^3 d),
-averaged over the second half of the run (every 5 ms: the pressure of a single write time is
-noisy, +-27% in its slope), where the flow must be steady (U changing by at most
-5%: that moves Ergun's gradient by under 10%, inside the bound below).
-The issue asks for 5%; measured +14% +- 3% (doc/coupling.md): the conservative pressure gradient the
-water feels differs from the slope of its pressure field where the particles' volumes vary (in
-the bed 0.39-0.87 of the clear-water mass as water circulates through the period), and the
-corrected gradient, which would read the slope exactly, blows up in this flow (measured twice:
-max |U| 4500 m/s by 0.11 s without shifting, 1.5 m/s and rising with densityRelaxation 0.1).
-The bound here is therefore 30%: it still catches a drag off by its own order (a transmissive
-drag without its 1/(1 - eps) is 40% low, a buoyancy counted twice lifts the held bed).
-Reported besides (no bound), the same gradient two other ways, over the bed's equivalent length
-L = N V_s / (W (1 - eps)):
-- taps: the mean pressures of two bands of clear water (two spacings thick) h_c beyond the bed's
-  ends, as a permeameter's pressure taps read them, dp/L = ((p_below - p_above) - (G_y + rho g)(y_above - y_below)) / L;
-- momentum: the water's momentum over the period, dp/L = -(G_y + rho g) H / L (H the period),
-  which counts the side walls' friction as bed drag.
+read three ways:
+- taps (bound 5%, the issue's; measured -1.3% +- 1.7%): the mean pressures of two bands of clear
+  water (two spacings thick) h_c beyond the bed's ends, as a permeameter's pressure taps read them,
+  over the bed's equivalent length L = N V_s / (W (1 - eps)),
+      dp/L = ((p_below - p_above) - (G_y + rho g)(y_above - y_below)) / L;
+  the bed's ends, where the porosity is smoothed over h_c, resist less than a sharp bed's (6% low
+  on a bed of 22 d, so the bed is 44 d long);
+- momentum (bound 5%; measured -3.1%): the water's momentum over the period, dp/L = -(G_y + rho g) H / L
+  (H the period), which also counts the side walls' friction as bed drag;
+- interior slope (bound 10%; measured +3.9% +- 3.0%): the slope of the water's pressure in the
+  bed's interior, dp/L = -dp/dy - G_y - rho g (G_y the imposed mean gradient). Noisier (one write
+  time's slope scatters by +-27%), and biased where the particles' volumes vary (in the bed
+  0.39-0.87 of the clear-water mass as water circulates through the period): the conservative
+  pressure gradient the water feels then differs from the slope of its pressure field (+12% on
+  the 22 d bed). A drag off by its own order fails all three: a transmissive drag without its
+  1/(1 - eps) is 40% low; a buoyancy counted twice lifts the held bed.
 """
 import os
 import sys
@@ -89,9 +90,10 @@ print(f"  the same from the taps {taps:.0f} +- {late[:, 4].std() / np.sqrt(len(l
 if drift > 0.05:
     print("FAILED: the held flow is not steady")
     failed = True
-if abs(measured / ergun - 1) > 0.30:
-    print("FAILED: frictional gradient off Ergun's by more than 30%")
-    failed = True
+for reading, value, bound in (("taps", taps, 0.05), ("momentum", momentum, 0.05), ("interior slope", measured, 0.10)):
+    if abs(value / ergun - 1) > bound:
+        print(f"FAILED: the frictional gradient from the {reading} is off Ergun's by more than {100 * bound:.0f}%")
+        failed = True
 for run, must_lift in (("held", False), ("lifted", True)):
     history = held_history if run == "held" else bed_centre(run)
     rise = (history[-1][1] - history[0][1]) / d
@@ -99,7 +101,7 @@ for run, must_lift in (("held", False), ("lifted", True)):
     if must_lift and rise < 1:
         print(f"FAILED: the {run} bed did not lift")
         failed = True
-    if not must_lift and abs(rise) > 0.1:
-        print(f"FAILED: the {run} bed moved")
+    if not must_lift and not -0.5 < rise < 0.1:
+        print(f"FAILED: the {run} bed {'rose' if rise > 0 else 'collapsed'}")
         failed = True
 sys.exit(1 if failed else 0)
