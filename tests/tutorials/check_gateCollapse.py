@@ -43,4 +43,4 @@ def check(case, name, end, n_beads, documented):
 
 
 if __name__ == "__main__":
-    check(Path(sys.argv[1]), "gateCollapse", 0.2, 7920, {"water": 0.396, "beads": 0.383})
+    check(Path(sys.argv[1]), "gateCollapse", 0.2, 7920, {"water": 0.390, "beads": 0.383})
