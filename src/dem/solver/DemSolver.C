@@ -4,6 +4,7 @@
 #include "dictionary/Dictionary.H"
 #include "error/FatalError.H"
 #include "fileOps/fileOps.H"
+#include "runTimeSelection/RunTimeSelection.H"
 
 #include <algorithm>
 #include <cmath>
@@ -316,7 +317,9 @@ void DemSolver<Dim>::grainWallForces(double h)
         F[i] += f.force;
         T[i] += cross(arm, f.tangential) + f.rollingTorque;
         if (c.overlap > 0) ++count[i];
+        if (!wallLoadSum_.empty()) wallLoadSum_[std::size_t(wall)] -= Dim == 2 ? Vector<Dim>(f.force / (2 * radius_[i])) : f.force;
     }
+    if (!wallLoadSum_.empty()) ++wallLoadSteps_;
     wallHistory_.store(wallKeys_, springs);
 }
 
@@ -495,6 +498,8 @@ void DemSolver<Dim>::advance(double dt, GrainLoads<Dim>* loads)
     const long n = std::max(1L, long(std::ceil(dt / subStep() * (1 - 1e-12))));
     const double h = dt / double(n);
     const double t0 = time_;
+    wallLoadSum_.assign(walls_.size(), Vector<Dim>::Zero());
+    wallLoadSteps_ = 0;
     for (long s = 0; s < n; ++s)
     {
         bool rebuild;
@@ -510,11 +515,26 @@ void DemSolver<Dim>::advance(double dt, GrainLoads<Dim>* loads)
         kick(h / 2, loads);
     }
     time_ = t0 + dt;
+    wallLoad_ = wallLoadSum_;
+    for (auto& f : wallLoad_) f /= double(std::max(1L, wallLoadSteps_));
+    wallLoadSum_.clear();
     if (loads && !loads->dragCoefficient.empty())
         for (auto& f : loads->meanDrag) f /= dt;
     lastSubSteps_ = n;
     lastH_ = h;
     if (!loads) removeLostGrains();
+}
+
+template<int Dim>
+Vector<Dim> DemSolver<Dim>::wallLoad(const std::string& name) const
+{
+    std::vector<std::string> names;
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+    {
+        if (walls_[w]->name() == name) return w < wallLoad_.size() ? wallLoad_[w] : Vector<Dim>::Zero();
+        names.push_back(walls_[w]->name());
+    }
+    throw FatalError("the DEM has no wall '" + name + "' (constant/demProperties walls: " + listNames(names) + ")");
 }
 
 template<int Dim>

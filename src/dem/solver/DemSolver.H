@@ -82,6 +82,10 @@ public:
     double rotationalEnergy() const;
     double potentialEnergy() const;  // -m g.x
     const std::vector<std::unique_ptr<Wall<Dim>>>& walls() const { return walls_; }
+    // The grains' contact force on the wall of that name, averaged over the last advance's
+    // sub-steps [N; 2D per unit depth: a grain is a sphere in a slab one diameter thick]. An
+    // unknown name is refused, listing the walls.
+    Vector<Dim> wallLoad(const std::string& name) const;
     std::string summary() const;
     const ParticleSet<Dim>& grains() const { return grains_; }
 
@@ -128,6 +132,8 @@ private:
     std::vector<typename WallContactHistory<Dim>::Key> wallKeys_;
     std::vector<std::size_t> wallOrder_;        // buffers kept across steps (no allocation per step)
     std::vector<Vector<Dim>> wallSprings_;
+    std::vector<Vector<Dim>> wallLoadSum_, wallLoad_;  // per wall: over the sub-steps, their mean
+    long wallLoadSteps_ = 0;
 
     double contactTime_ = 1e300;
     std::string contactTimeSource_;

@@ -49,8 +49,12 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     for (const char* f : {"U", "p", "mass"})
         if (!fluid.hasField(f)) throw FatalError("water set '" + fluid.name() + "' has no field '" + f + "' (made by createParticles?)");
     if (walls)
+    {
         for (const char* f : {"wallNormal", "wallDistance"})
             if (!walls->hasField(f)) throw FatalError("wall set '" + walls->name() + "' has no field '" + f + "'");
+        wallNormal_ = &walls->template field<Vector<Dim>>("wallNormal");
+        wallDistance_ = &walls->template field<scalar>("wallDistance");
+    }
     fluid.template addField<scalar>("rho", settings.rho0);
     fluid.template addField<scalar>("freeSurface");
     // The lattice volume V0 (it sets dx and h): each particle stands for V = m / (eps rho0), V0
@@ -99,6 +103,7 @@ template<int Dim>
 template<class Kernel>
 void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
 {
+    lastDt_ = dt;
     const std::size_t nf = fluid_.size();
     const std::size_t nw = walls_ ? walls_->size() : 0;
     auto& x = fluid_.position();
@@ -111,11 +116,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     const Vector<Dim> body = g - settings_.meanPressureGradient / rho0;
     const double eta2 = 0.01 * h_ * h_;
     const double R = support_;
-    const bool noSlip = settings_.wall == WallCondition::noSlip;
     static const std::vector<Vector<Dim>> none;
-    const auto& wallNormal = walls_ ? walls_->template field<Vector<Dim>>("wallNormal") : none;
-    static const std::vector<double> noDistance;
-    const auto& wallDistance = walls_ ? walls_->template field<scalar>("wallDistance") : noDistance;
+    const auto& wallNormal = walls_ ? *wallNormal_ : none;
     const double V = volume0_;
     const bool conservative = settings_.pressureGradient == PressureGradient::conservative;
 
@@ -180,17 +182,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 const double rn = r.norm();
                 if (rn >= R || rn == 0) continue;
                 const double F = laplacianScale_ * kernel.dWdr(rn) * rn / (rn * rn + eta2);
-                Vector<Dim> du;
-                if (j < nf) du = u[i] - u[j];
-                else
-                {
-                    // Mirror across the true wall surface (Morris et al. 1997), beta capped at 1.5.
-                    const std::size_t w = j - nf;
-                    const Vector<Dim>& n = wallNormal[w];
-                    const double di = std::max(r.dot(n) - wallDistance[w], 0.1 * dx_);
-                    const double beta = std::min(1.5, 1 + wallDistance[w] / di);
-                    du = noSlip ? Vector<Dim>(beta * u[i]) : Vector<Dim>(beta * u[i].dot(n) * n);
-                }
+                const Vector<Dim> du = j < nf ? Vector<Dim>(u[i] - u[j]) : wallVelocityJump(u[i], r, j - nf);
                 a += viscousFactor * (2 * nu * volumeOf(j) * F * du);
             }
             if (!porous)
@@ -389,7 +381,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
-            const Vector<Dim> gradP = conservative ? conservativeGradient(kernel, i, dt, wallNormal, porous) : correctedGradient(kernel, i);
+            const Vector<Dim> gradP = conservative ? conservativeGradient(kernel, i, dt, wallNormal, porous, [](std::size_t, const Vector<Dim>&) {})
+                                                   : correctedGradient(kernel, i);
             Vector<Dim> uNew = uStar_[i] - (porous ? dt * kappa_[i] : dt) / rho0 * gradP;
             // Kinematic no-penetration: within half a spacing of a wall surface, water does not
             // move further into it. The pressure condition cannot act on free-surface particles
@@ -472,9 +465,9 @@ Vector<Dim> IsphSolver<Dim>::correctedGradient(const Kernel& kernel, std::size_t
 }
 
 template<int Dim>
-template<class Kernel>
+template<class Kernel, class WallTerm>
 Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::size_t i, double dt,
-                                                  const std::vector<Vector<Dim>>& wallNormal, bool porous) const
+                                                  const std::vector<Vector<Dim>>& wallNormal, bool porous, WallTerm&& onWall) const
 {
     // grad p_i = sum_j V (p_i + p_j) gradW_ij over water and walls: the negative adjoint of the
     // divergence sum_j V (u_j - u_i).gradW_ij of the pressure equation, so the projection can only
@@ -506,9 +499,69 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::siz
             const double k = porous ? kappa_[i] : 1.0;  // porous: kappa dp/dn stops u*.n
             pj = std::max(0.0, p[i] - r.dot(tangential) - rho0 / (k * dt) * uStar_[i].dot(n) * n.dot(r));
         }
-        gradP += Vj * (p[i] + pj) * kernel.dWdr(rn) / rn * r;
+        const Vector<Dim> term = Vj * (p[i] + pj) * kernel.dWdr(rn) / rn * r;
+        gradP += term;
+        if (j >= nf) onWall(j - nf, term);
     }
     return gradP;
+}
+
+template<int Dim>
+Vector<Dim> IsphSolver<Dim>::wallVelocityJump(const Vector<Dim>& ui, const Vector<Dim>& r, std::size_t w) const
+{
+    // beta capped at 1.5: a particle nearer the surface than the wall particle is beyond it would
+    // otherwise see an unbounded jump.
+    const Vector<Dim>& n = (*wallNormal_)[w];
+    const double wallDistance = (*wallDistance_)[w];
+    const double di = std::max(r.dot(n) - wallDistance, 0.1 * dx_);
+    const double beta = std::min(1.5, 1 + wallDistance / di);
+    return settings_.wall == WallCondition::noSlip ? Vector<Dim>(beta * ui) : Vector<Dim>(beta * ui.dot(n) * n);
+}
+
+template<int Dim>
+void IsphSolver<Dim>::wallForces(std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous) const
+{
+    const std::size_t nw = walls_ ? walls_->size() : 0;
+    pressure.assign(nw, Vector<Dim>::Zero());
+    viscous.assign(nw, Vector<Dim>::Zero());
+    if (nw == 0 || lastDt_ <= 0) return;  // no walls, or no step taken yet
+    withKernel<Dim>(settings_.kernel.kernel, h_, [&](const auto& kernel) { wallForcesWith(kernel, pressure, viscous); });
+}
+
+template<int Dim>
+template<class Kernel>
+void IsphSolver<Dim>::wallForcesWith(const Kernel& kernel, std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous) const
+{
+    // Serial over the water (each scatters into its walls): this runs at a function object's
+    // write times only.
+    const std::size_t nf = fluid_.size();
+    const auto& m = fluid_.template field<scalar>("mass");
+    const auto& u = fluid_.template field<Vector<Dim>>("U");
+    const auto& wallNormal = walls_->template field<Vector<Dim>>("wallNormal");
+    const bool porous = fluid_.hasField("porosity");
+    const auto optional = [&](const char* name) { return porous && fluid_.hasField(name) ? &fluid_.template field<scalar>(name) : nullptr; };
+    const std::vector<scalar>* cr = optional("addedMass");
+    const std::vector<scalar>* nuFactor = optional("viscosityFactor");
+    const Domain<Dim>& domain = cells_.domain();
+    const double rho0 = settings_.rho0, nu = settings_.nu, eta2 = 0.01 * h_ * h_;
+    for (std::size_t i = 0; i < nf && i < pairs_.nParticles(); ++i)
+    {
+        // The water's acceleration from a wall term is -(kappa / rho0) term: the wall gets the opposite force.
+        const double k = porous ? kappa_[i] : 1.0;
+        conservativeGradient(kernel, i, lastDt_, wallNormal, porous,
+                             [&](std::size_t w, const Vector<Dim>& term) { pressure[w] += m[i] * k / rho0 * term; });
+        const double viscousFactor = (nuFactor ? (*nuFactor)[i] : 1.0) / (cr ? (*cr)[i] : 1.0);
+        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+        {
+            const unsigned j = pairs_.neighbours[q];
+            if (j < nf) continue;
+            const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
+            const double rn = r.norm();
+            if (rn >= support_ || rn == 0) continue;
+            const double F = laplacianScale_ * kernel.dWdr(rn) * rn / (rn * rn + eta2);
+            viscous[j - nf] -= m[i] * viscousFactor * 2 * nu * volume0_ * F * wallVelocityJump(u[i], r, j - nf);
+        }
+    }
 }
 
 template<int Dim>

@@ -72,25 +72,41 @@ public:
         porosityRate_ = porosityRate;
     }
 
+    // The water's force on each wall particle in the last step [N; 2D N/m]: the reaction of the
+    // pair terms the water felt from it, so the walls' total balances the water's momentum.
+    // Pressure: the conservative gradient's ghost-pressure terms (with pressureGradient corrected
+    // the walls act through no pair term, and these same terms are an estimate of their push);
+    // viscous: the mirrored wall velocity's terms, at the end-of-step velocity.
+    void wallForces(std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous) const;
+
 private:
     template<class Kernel> void stepWith(const Kernel& kernel, double dt);
     template<class Kernel> void computeShift(const Kernel& kernel, double dt);
     template<class Kernel> void pinFloatingClusters(const Kernel& kernel, std::vector<scalar>& surface);
     Domain<Dim> searchDomain() const;
-    template<class Kernel>
+    // onWall(w, term) receives each wall pair's term V_w (p_i + p_w) grad W of the sum.
+    template<class Kernel, class WallTerm>
     Vector<Dim> conservativeGradient(const Kernel& kernel, std::size_t i, double dt, const std::vector<Vector<Dim>>& wallNormal,
-                                     bool porous) const;
+                                     bool porous, WallTerm&& onWall) const;
+    // u_i - u_w for wall particle w at r = x_i - x_w: the water's velocity mirrored across the true
+    // wall surface (Morris et al. 1997), the normal part only for slip walls.
+    Vector<Dim> wallVelocityJump(const Vector<Dim>& ui, const Vector<Dim>& r, std::size_t w) const;
+    template<class Kernel>
+    void wallForcesWith(const Kernel& kernel, std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous) const;
     template<class Kernel> Vector<Dim> correctedGradient(const Kernel& kernel, std::size_t i) const;
     void findNearestWalls();
 
     ParticleSet<Dim>& fluid_;
     const ParticleSet<Dim>* walls_;
+    const std::vector<Vector<Dim>>* wallNormal_ = nullptr;  // the walls' fields (static)
+    const std::vector<double>* wallDistance_ = nullptr;
     IsphSettings<Dim> settings_;
     std::unique_ptr<PressureSolver> pressureSolver_;
     PhaseTimers& timers_;
     std::size_t tNeighbours_, tPredictor_, tAssembly_, tSolve_, tCorrector_;
 
     double dx_ = 0, h_ = 0, support_ = 0, n0_ = 0, volume0_ = 0, laplacianScale_ = 1;
+    double lastDt_ = 0;
     double maxSpeed_ = 0, maxAcceleration_ = 0, waveSpeed_ = 0, resistanceRate_ = 0, maxViscosityFactor_ = 1;
     std::size_t nSurface_ = 0;
     SolverPerformance lastSolve_;
