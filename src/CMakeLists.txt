@@ -1,7 +1,8 @@
-# Libraries depend downwards only: core <- particles <- (isph, dem, porosityModels) <- coupling.
+# Libraries depend downwards only: core <- particles <- (isph, dem, porosityModels, functionObjects) <- coupling.
 add_subdirectory(core)
 add_subdirectory(particles)
 add_subdirectory(isph)
 add_subdirectory(dem)
 add_subdirectory(porosityModels)
 add_subdirectory(coupling)
+add_subdirectory(functionObjects)

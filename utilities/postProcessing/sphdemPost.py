@@ -1,9 +1,11 @@
 """Reading sphdem results from Python (Debian's python3 with python3-vtk9): the VTK/<set>.pvd
-series and the point data of each .vtp, with the same VTK readers ParaView uses.
+series and the point data of each .vtp, with the same VTK readers ParaView uses, and the
+function objects' files postProcessing/<name>/<startTime>/<name>.dat.
 
     import sphdemPost
     for t, data in sphdemPost.series("case", "water"):
         x, p = data["position"], data["p"]
+    front = sphdemPost.function_object("case", "waterFront")  # {"Time": ..., "front": ..., "max": ...}
 """
 import re
 from pathlib import Path
@@ -41,6 +43,21 @@ def series(case, particle_set):
 def latest(case, particle_set):
     """(time, data) of the last entry of the series."""
     return list(series(case, particle_set))[-1]
+
+
+def function_object(case, name):
+    """The columns of a function object by their header's names (with "Time"), over all its
+    start-time folders (a restarted run writes a new one; where they overlap the later wins)."""
+    folders = sorted(Path(case, "postProcessing", name).iterdir(), key=lambda p: float(p.name))
+    columns, rows = None, []
+    for folder in folders:
+        lines = (folder / f"{name}.dat").read_text().splitlines()
+        columns = lines[[k for k, line in enumerate(lines) if line.startswith("#")][-1]].lstrip("# ").split("\t")
+        data = np.atleast_2d(np.loadtxt(folder / f"{name}.dat", comments="#"))
+        if data.size:
+            rows = [r for r in rows if r[0] < data[0, 0] - 1e-12] + list(data)
+    table = np.array(rows)
+    return {c: table[:, k] for k, c in enumerate(columns)}
 
 
 def write_csv(path, header, columns, source):

@@ -1,1 +1,1 @@
-sphdem_application(isphDem SOURCES isphDem.C DEPENDS isph dem porosityModels coupling)
+sphdem_application(isphDem SOURCES isphDem.C DEPENDS isph dem porosityModels coupling functionObjects)

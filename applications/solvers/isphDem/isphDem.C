@@ -6,6 +6,7 @@
 
 #include "dictionary/Dictionary.H"
 #include "error/FatalError.H"
+#include "FunctionObjectList.H"
 #include "global/ArgList.H"
 #include "io/ParticleOutput.H"
 #include "profiling/PhaseTimers.H"
@@ -142,6 +143,30 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     std::signal(SIGTERM, onSignal);
     std::signal(SIGINT, onSignal);
 
+    // The function objects of controlDict (measurements written to postProcessing/) and what
+    // they see after each step.
+    FunctionObjectList<Dim> functions(time.controlDict(), {caseDir, time.timeName()}, timers);
+    RunState<Dim> state;
+    state.water = water;
+    state.grains = grains;
+    for (const ParticleSet<Dim>* w : walls) state.wallSets.push_back(w);
+    if (isph)
+    {
+        state.smoothingLength = isph->smoothingLength();
+        state.spacing = isph->spacing();
+        state.rho = isphSettings.rho0;
+        state.gravity = isphSettings.gravity;
+        state.waterOnWalls = [&](std::vector<Vector<Dim>>& p, std::vector<Vector<Dim>>& v) { isph->wallForces(p, v); };
+    }
+    else if (grains) state.gravity = readGravity<Dim>(caseDir);
+    if (dem)
+    {
+        state.grainsOnWall = [&](const std::string& name) { return dem->wallLoad(name); };
+        state.grainRotationalEnergy = [&] { return dem->rotationalEnergy(); };
+    }
+    functions.start(state);
+    if (!functions.empty()) std::cout << functions.size() << " function object(s), writing to postProcessing/\n";
+
     std::cout << "Starting time loop\n\n";
     bool warnedStep = false;
     const double initialDeltaT = time.deltaT();
@@ -188,6 +213,9 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
             time.recordWrite(time.timeName());
             std::cout << "Writing time " << time.timeName() << '\n';
         }
+        state.time = time.value(), state.timeIndex = time.timeIndex();
+        state.writeTime = time.writeTime(), state.lastStep = !time.running();
+        functions.execute(state);
         time.printExecutionTime(std::cout);
         if (!isph) continue;  // grains only: the outer step stays as controlDict says, DEM sub-steps inside
         const double stable = std::min(isph->stableDeltaT(time.maxCo()), coupling ? coupling->stableDeltaT() : 1e300);

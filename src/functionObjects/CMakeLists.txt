@@ -1,0 +1,13 @@
+sphdem_library(functionObjects
+    SOURCES
+        FunctionObject.C
+        FunctionObjectList.C
+        sampling/WaterSampler.C
+        probes/Probes.C
+        waterLevel/WaterLevel.C
+        forces/Forces.C
+        front/Front.C
+        grainStatistics/GrainStatistics.C
+    DEPENDS
+        particles
+)

@@ -1,0 +1,1 @@
+sphdem_test(testFunctionObjects SOURCES testFunctionObjects.C DEPENDS functionObjects LABELS functionObjects)
