@@ -7,4 +7,4 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from check_gateCollapse import check  # noqa: E402
 
-check(Path(sys.argv[1]), "gateCollapse3D", 0.06, 8640, {"water": 0.078, "beads": 0.070})
+check(Path(sys.argv[1]), "gateCollapse3D", 0.06, 8640, {"water": 0.084, "beads": 0.070})

@@ -1,6 +1,7 @@
 """Dam break (Martin & Moyce 1952): front position Z = z/a against T = t sqrt(2g/a) and residual
-column height H = h/(2a) against tau = t sqrt(g/a), from the VTK series, against the measurements
-in data/. Writes postProcessing/damBreak/{front,residualHeight}.csv and damBreak.png, and prints the
+column height H = h/(2a) against tau = t sqrt(g/a), from the solver's function objects (front: the
+farthest particle; column: a gauge at the left wall) and the VTK series (the volume), against the
+measurements in data/. Writes postProcessing/damBreak/{front,residualHeight}.csv and damBreak.png, and prints the
 front error for 1 <= T <= 3 unshifted and after the best constant time shift (SPH fronts lead these
 data by a nearly constant Delta T of about 0.25, put down to the gate release; see README).
 With --check it exits non-zero if the shifted front error exceeds 5% or the volume of the water
@@ -18,14 +19,16 @@ import sphdemPost
 here = Path(__file__).resolve().parent
 case = Path(sys.argv[1]) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else here
 a, g = 0.05715, 9.81
+measuredFront = sphdemPost.function_object(case, "front")
+measuredColumn = sphdemPost.function_object(case, "column")
 times, front, height, volume = [], [], [], []
 for t, water in sphdemPost.series(case, "water"):
-    x = water["position"]
-    dx = np.sqrt(water["mass"][0] / 1000.0)
+    k = np.flatnonzero(np.abs(measuredFront["Time"] - t) < 1e-9)
+    if len(k) == 0:
+        continue  # the start time: no step taken, nothing measured
     times.append(t)
-    front.append(x[:, 0].max() / a)
-    nearWall = x[:, 0] < 1.5 * dx
-    height.append(x[nearWall, 1].max() / (2 * a) if nearWall.any() else 0.0)
+    front.append(measuredFront["max"][k[0]] / a)
+    height.append(measuredColumn["height(0)"][k[0]] / (2 * a))
     # Volume of the water from its density: the particles off the free surface (there the kernel
     # is cut and m/rho overstates the volume a particle stands for).
     # (The start state, written by createParticles, has no solver fields yet.)
@@ -38,7 +41,7 @@ times, front, height, volume = map(np.array, (times, front, height, volume))
 T, tau = times * np.sqrt(2 * g / a), times * np.sqrt(g / a)
 out = case / "postProcessing" / "damBreak"
 sphdemPost.write_csv(out / "front.csv", "T,Z", [T, front], "sphdem damBreak: Z = max x / a, T = t sqrt(2 g / a)")
-sphdemPost.write_csv(out / "residualHeight.csv", "tau,H", [tau, height], "sphdem damBreak: H = max y at the left wall / (2a), tau = t sqrt(g / a)")
+sphdemPost.write_csv(out / "residualHeight.csv", "tau,H", [tau, height], "sphdem damBreak: H = water level at the left wall (gauge at x = 1 mm) / (2a), tau = t sqrt(g / a)")
 
 data = np.loadtxt(here / "data" / "martinMoyce1952_front.csv", delimiter=",", comments="#", skiprows=3)
 window = (data[:, 0] >= 1) & (data[:, 0] <= 3)

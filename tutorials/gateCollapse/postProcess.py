@@ -7,8 +7,9 @@ postProcessing/gateCollapse/
     convergence.csv      per run: spacing, particles, grains, steps and wall time of the whole
                          run, largest front differences to the finest run over the time both
                          reached
-A front is the far edge of the farthest bin (two spacings wide) that holds at least 3 particles
-of the phase, so one splashed droplet or a bead bouncing ahead does not stand for it. A bead is above
+The fronts come from the solver's front function objects (system/controlDict): the far edge of
+the farthest bin (two spacings, or two bead diameters, wide) that holds at least 3 particles of the
+phase, so one splashed droplet or a bead bouncing ahead does not stand for it. A bead is above
 the water when its centre stands more than 2 d above the highest water particle of its bin (or
 its bin holds no water); airborne ones among them touch nothing (nContacts 0): the paper's
 defect, beads scattered near the surface.
@@ -34,16 +35,6 @@ check = "--check" in sys.argv
 out = case / "postProcessing" / "gateCollapse"
 d = 2.7e-3
 snapshot_times = (0.1, 0.2, 0.3, 0.5, 1.0)
-
-
-def front(x, width):
-    """Far edge of the farthest bin (bins `width` wide) holding at least 3 of the positions x."""
-    if len(x) == 0:
-        return 0.0
-    bins = np.floor(x / width).astype(int)
-    counts = np.bincount(bins - bins.min())
-    full = np.nonzero(counts >= 3)[0]
-    return (full.max() + bins.min() + 1) * width if len(full) else 0.0
 
 
 def above_water(water_x, bead_x, contacts, width):
@@ -85,12 +76,17 @@ def analyse(case_dir):
     dx = spacing(case_dir)
     water = list(sphdemPost.series(case_dir, "water"))
     beads = dict(sphdemPost.series(case_dir, "beads"))
+    # The fronts as the solver's front function objects measured them at the write times.
+    fronts = {name: sphdemPost.function_object(case_dir, name) for name in ("waterFront", "beadFront")}
     rows, frames = [], {}
     for t, w in water:
         b = beads[min(beads, key=lambda s: abs(s - t))]
         contacts = b.get("nContacts", np.ones(len(b["position"])))
         n_above, n_airborne = above_water(w["position"], b["position"], contacts, 2 * dx)
-        rows.append((t, front(w["position"][:, 0], 2 * dx), front(b["position"][:, 0], 2 * d), n_above, n_airborne))
+        at = {name: np.flatnonzero(np.abs(f["Time"] - t) < 1e-9) for name, f in fronts.items()}
+        if any(len(k) == 0 for k in at.values()):
+            continue  # the start time: no step taken, nothing measured
+        rows.append((t, fronts["waterFront"]["front"][at["waterFront"][0]], fronts["beadFront"]["front"][at["beadFront"][0]], n_above, n_airborne))
         for ts in snapshot_times:
             if abs(t - ts) < 1e-6:
                 frames[ts] = (w["position"], b["position"])

@@ -4,7 +4,17 @@ non-zero when a bound of the validation is broken: pressure L2 error 2% of rho g
 0.5 dx, velocity 1% of sqrt(g H) with the corrected pressure gradient (consistent for linear fields:
 still water is an exact state) and 5% with the conservative one (zero-order inconsistent where the
 free surface cuts the support: the surface layers rearrange by a fraction of a spacing, measured
-2.9%; the bound still catches a blow-up or a doubling)."""
+2.9%; the bound still catches a blow-up or a doubling).
+The function objects of system/controlDict, averaged over the second half second (the surface
+layers' rearrangement makes single times scatter by about 1%), against the same hydrostatics
+with the depth h the gauges read: the gauges within 0.5 dx of H (the surface-drift bound); the
+probes' p within 2% of rho g H of rho g (h - y) (the L2 bound), the one above the water nan;
+the force on the right wall within 5% of 1/2 rho g h^2 (measured -1.3%) and the vertical force on
+all walls within 2% of the water's weight (measured -0.8%: the water is not quite at rest). Those
+two with the conservative gradient, whose wall terms are the force the water feels from the
+walls; the corrected gradient takes no wall term (the walls act through the pressure equation's
+boundary condition only), so forces reports the same ghost-pressure terms as an estimate there:
+measured -5.3% and -4.0%, bound 10%."""
 import re
 import sys
 from pathlib import Path
@@ -43,8 +53,32 @@ ax.plot(rho * g * (H - np.linspace(0, H, 50)), np.linspace(0, H, 50), "k-", labe
 ax.set_xlabel("p [Pa]"); ax.set_ylabel("y [m]"); ax.legend(); ax.set_title(f"hydrostatic tank, t = {t:g} s")
 fig.tight_layout(); fig.savefig(case / "postProcessing" / "hydrostatics" / "pressureProfile.png", dpi=100)
 
+
+def measured(name):
+    """The rows of a function object's file from t >= 0.5 s, averaged (time dropped)."""
+    rows = np.atleast_2d(np.loadtxt(case / "postProcessing" / name / "0" / f"{name}.dat"))
+    return rows[rows[:, 0] >= 0.5 - 1e-9, 1:].mean(axis=0)
+
+
+gauges = measured("gauges")
+h = gauges.mean()
+probes = measured("pressureProbes").reshape(4, 3)  # p Ux Uy per probe
+probe_y = np.array([0.025, 0.05, 0.075])
+probe_error = np.max(np.abs(probes[:3, 0] - rho * g * (h - probe_y))) / (rho * g * H)
+wall_force = measured("rightWall")[6] / (0.5 * rho * g * h**2) - 1  # total_x
+weight = water["mass"].sum() * g
+floor_force = -measured("allWalls")[7] / weight - 1  # total_y
+print(f"  function objects (t >= 0.5 s): gauges {', '.join(f'{x:.5f}' for x in gauges)} m (drift {abs(h - H) / dx:.3f} dx), "
+      f"probes off rho g (h - y) by {100 * probe_error:.2f}% of rho g H, right wall {100 * wall_force:+.2f}% of 1/2 rho g h^2, "
+      f"walls' vertical force {100 * floor_force:+.2f}% of the weight")
+
 if "--check" in sys.argv:
-    failures = [name for name, value, bound in [("pressure L2", l2, 0.02), ("surface drift", drift, 0.5), ("velocity", speed, 0.01 if gradient == "corrected" else 0.05)]
+    failures = [name for name, value, bound in [("pressure L2", l2, 0.02), ("surface drift", drift, 0.5), ("velocity", speed, 0.01 if gradient == "corrected" else 0.05),
+                                                ("gauges", np.max(np.abs(gauges - H)) / dx, 0.5), ("probes", probe_error, 0.02),
+                                                ("side-wall force", abs(wall_force), 0.05 if gradient == "conservative" else 0.10),
+                                                ("walls' weight", abs(floor_force), 0.02 if gradient == "conservative" else 0.10)]
                 if not value < bound]
+    if not np.all(np.isnan(probes[3])):
+        failures.append("the probe above the water is not nan")
     if failures:
         sys.exit("validation bounds broken: " + ", ".join(failures))
