@@ -21,8 +21,28 @@ GrainFluidExchange<Dim>::GrainFluidExchange(double couplingLength, const DragMod
 template<int Dim>
 void GrainFluidExchange<Dim>::setWalls(const ParticleSet<Dim>* walls, double volume)
 {
+    // The walls do not move: their cells are built once.
     walls_ = walls ? walls->position() : std::vector<Vector<Dim>>();
     wallVolume_ = volume;
+    if (!walls_.empty()) wallCells_.build(walls_, couplingLength_, enclosingDomain(walls_, couplingLength_));
+}
+
+template<int Dim>
+template<class Kernel>
+double GrainFluidExchange<Dim>::wallFill(const Kernel& kernel, const Vector<Dim>& x) const
+{
+    if (walls_.empty()) return 0;
+    const Domain<Dim>& box = wallCells_.domain();
+    if (((x - box.lower).array() < 0).any() || ((x - box.upper).array() > 0).any()) return 0;  // beyond the walls' reach
+    double fill = 0;
+    wallCells_.forNeighbourCells(wallCells_.cellCoordinates(x), [&](long cell) {
+        for (unsigned k = wallCells_.cellStart()[std::size_t(cell)]; k < wallCells_.cellStart()[std::size_t(cell) + 1]; ++k)
+        {
+            const double r = (x - walls_[wallCells_.particles()[k]]).norm();
+            if (r < couplingLength_) fill += wallVolume_ * kernel.W(r);
+        }
+    });
+    return fill;
 }
 
 template<int Dim>
@@ -37,15 +57,11 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     porosity_.assign(ng, 1.0);
     if (ng == 0 || nf == 0) return;
 
-    // Grains query the water and the walls within h_c (the walls fill the kernel where they cut
-    // it: a grain on the floor is under water all the same). The cells span both; grains beyond
-    // them find no neighbours (the list clamps queries).
+    // Grains query the water within h_c. The cells span the water; grains beyond it find no
+    // neighbours (the list clamps queries).
     const auto& xw = water.position();
-    all_.resize(nf + walls_.size());
-    std::copy(xw.begin(), xw.end(), all_.begin());
-    std::copy(walls_.begin(), walls_.end(), all_.begin() + long(nf));
-    cells_.build(all_, couplingLength_, enclosingDomain(all_, couplingLength_));
-    buildPairList(grains.position(), all_, cells_, couplingLength_, false, pairs_);
+    cells_.build(xw, couplingLength_, enclosingDomain(xw, couplingLength_));
+    buildPairList(grains.position(), xw, cells_, couplingLength_, false, pairs_);
     weights_.assign(pairs_.nPairs(), 0.0);
 
     const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
@@ -66,17 +82,12 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     {
         const std::size_t i = std::size_t(li);
         const Vector<Dim>& xi = grains.position()[i];
-        double S = 0, walled = 0, porosity = 0;
+        double S = 0, porosity = 0;
         Vector<Dim> velocity = Vector<Dim>::Zero();
         ClosureFactors closure;
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
         {
             const std::size_t a = pairs_.neighbours[q];
-            if (a >= nf)
-            {
-                walled += wallVolume_ * kernel.W((xi - all_[a]).norm());
-                continue;  // weight 0: walls get no reaction
-            }
             const double w = volume_[a] * kernel.W((xi - xw[a]).norm());
             weights_[q] = w;
             S += w;
@@ -96,7 +107,6 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
         {
             const std::size_t a = pairs_.neighbours[q];
-            if (a >= nf) continue;
             Eigen::Matrix<double, Dim + 1, 1> basis;
             basis << 1.0, xw[a] - xi;
             normal += weights_[q] * basis * basis.transpose();
@@ -109,6 +119,7 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         const bool wellShaped = shape.eigenvalues()(0) > 0.1 * shape.eigenvalues()(Dim - 1);
         const Vector<Dim> gradP = wellShaped ? Vector<Dim>(normal.ldlt().solve(rhs).template tail<Dim>()) : Vector<Dim>::Zero();
         // The water's share of the kernel's part that is not wall (a grain on the floor: all of it).
+        const double walled = wallFill(kernel, xi);
         const double theta = std::min(1.0, S / std::max(1 - walled, S)), Vs = sphereVolume(d[i]), slip = (velocity - v[i]).norm();
         wetted_[i] = theta;
         porosity_[i] = porosity;
@@ -139,7 +150,6 @@ double GrainFluidExchange<Dim>::spreadReaction(const ParticleSet<Dim>& water, co
         for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
         {
             const std::size_t a = pairs_.neighbours[q];
-            if (a >= water.size()) continue;  // a wall
             acceleration[a] += weights_[q] * reaction / m[a];
             dragRate_[a] += weights_[q] * beta / m[a];
         }

@@ -66,15 +66,18 @@ public:
     const std::vector<double>& porosityAtGrains() const { return porosity_; }
 
 private:
+    // sum_w V_w W(x - x_w) over the walls within h_c.
+    template<class Kernel> double wallFill(const Kernel& kernel, const Vector<Dim>& x) const;
+
     double couplingLength_, rho_;
     const DragModel& drag_;
     PressureForces<Dim> forces_;
     std::vector<double> volume_;     // the water's mixture volumes m / (eps rho)
     std::vector<ClosureFactors> factors_;  // a separable drag's factors at each water particle
-    std::vector<Vector<Dim>> walls_, all_;  // the walls; the water then the walls
+    std::vector<Vector<Dim>> walls_;
     double wallVolume_ = 0;
-    CellList<Dim> cells_;
-    PairList pairs_;                 // grains -> water and walls (indices >= the water's size)
+    CellList<Dim> cells_, wallCells_;  // of the water (each step), of the walls (once)
+    PairList pairs_;                 // grains -> water
     std::vector<double> wetted_, porosity_;
     std::vector<double> weights_;    // per grain-water pair: V_a W_ia / S_i
     std::vector<double> thickness_;  // 2D: the slab thickness d of each grain (1 in 3D)
