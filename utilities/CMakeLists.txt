@@ -1,3 +1,5 @@
 add_subdirectory(miscellaneous/sphdemDictionary)
 add_subdirectory(preProcessing/createParticles)
 add_subdirectory(preProcessing/setPorosity)
+add_subdirectory(postProcessing/sphdemToVTK)
+add_subdirectory(postProcessing/scourProfile)

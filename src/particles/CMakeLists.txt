@@ -7,6 +7,7 @@ sphdem_library(particles
         io/VTKWriter.C
         io/NativeFieldIO.C
         io/ParticleOutput.C
+        io/ParaViewState.C
         case/CaseSettings.C
         geometry/TriSurface.C
         geometry/Shape.C

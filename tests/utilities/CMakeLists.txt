@@ -2,3 +2,14 @@
 add_test(NAME sphdemDictionaryEditing
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testSphdemDictionary.sh $<TARGET_FILE:sphdemDictionary>)
 set_tests_properties(sphdemDictionaryEditing PROPERTIES LABELS utilities)
+
+# sphdemToVTK end to end on a small tank that isphDem ran, and the ParaView state it wrote.
+add_test(NAME sphdemToVTKConversion
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testSphdemToVTK.sh $<TARGET_FILE:createParticles> $<TARGET_FILE:isphDem>
+                 $<TARGET_FILE:sphdemToVTK> ${DEBIAN_PYTHON})
+set_tests_properties(sphdemToVTKConversion PROPERTIES LABELS utilities)
+
+# scourProfile on a bed of known rows with a hole and flying grains.
+add_test(NAME scourProfileKnownBed
+         COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_scourProfile.py ${PROJECT_SOURCE_DIR}/utilities/postProcessing/scourProfile/scourProfile)
+set_tests_properties(scourProfileKnownBed PROPERTIES LABELS utilities)

@@ -8,6 +8,7 @@
 #include "error/FatalError.H"
 #include "FunctionObjectList.H"
 #include "global/ArgList.H"
+#include "io/ParaViewState.H"
 #include "io/ParticleOutput.H"
 #include "profiling/PhaseTimers.H"
 #include "case/CaseSettings.H"
@@ -138,6 +139,9 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     for (const auto& s : sets) outputSets.push_back(&s);
     ParticleOutput<Dim> output(caseDir, time.value());
     for (const ParticleSet<Dim>* w : walls) output.markStatic(w->name());
+    std::vector<StateSet> stateSets;
+    for (const auto& s : sets) stateSets.push_back({s.name(), s.kind()});
+    writeParaViewState(caseDir, stateSets, Dim, isph ? isph->spacing() : 0.0);
     const std::size_t tOutput = timers.phase("output");
     const StreamFormat format = time.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
     std::signal(SIGTERM, onSignal);
@@ -145,7 +149,9 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
 
     // The function objects of controlDict (measurements written to postProcessing/) and what
     // they see after each step.
-    FunctionObjectList<Dim> functions(time.controlDict(), {caseDir, time.timeName()}, timers);
+    // (-noFunctionObjects: none, as in OpenFOAM.)
+    static const Dictionary noFunctions;
+    FunctionObjectList<Dim> functions(args.functionObjects() ? time.controlDict() : noFunctions, {caseDir, time.timeName()}, timers);
     RunState<Dim> state;
     state.water = water;
     state.grains = grains;

@@ -123,9 +123,13 @@ PVDSeries::PVDSeries(fs::path pvdFile, double restartTime) : file_(std::move(pvd
 
 void PVDSeries::add(double time, const std::string& relativeFile)
 {
-    // A time written again (the start time of a restart) replaces its dataset.
-    if (!entries_.empty() && std::abs(entries_.back().first - time) <= 1e-12 * std::max(1.0, std::abs(time))) entries_.pop_back();
-    entries_.emplace_back(time, relativeFile);
+    // A time written again (the start time of a restart, or a time sphdemToVTK converts anew)
+    // replaces its dataset; the series stays in time order.
+    const double tolerance = 1e-12 * std::max(1.0, std::abs(time));
+    entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [&](const auto& e) { return std::abs(e.first - time) <= tolerance; }),
+                   entries_.end());
+    entries_.insert(std::upper_bound(entries_.begin(), entries_.end(), time, [](double t, const auto& e) { return t < e.first; }),
+                    {time, relativeFile});
     write();
 }
 

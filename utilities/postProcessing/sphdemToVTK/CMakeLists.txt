@@ -1,0 +1,1 @@
+sphdem_application(sphdemToVTK SOURCES sphdemToVTK.C DEPENDS particles)

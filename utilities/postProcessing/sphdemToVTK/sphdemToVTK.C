@@ -1,0 +1,168 @@
+// sphdemToVTK: the native time directories of a case to ParaView's VTK, as foamToVTK does for
+// OpenFOAM: VTK/<set>_<index>.vtp per set and time, and VTK/<set>.pvd series that keep the
+// entries of other times (so it adds to what isphDem wrote, or rewrites chosen times with
+// chosen fields). Times: all (the default), -time '0.1,0.5:1' (values and inclusive ranges),
+// -latestTime; -sets and -fields restrict what is written. Everything asked for is checked
+// before a file is written.
+
+#include "error/FatalError.H"
+#include "global/ArgList.H"
+#include "io/NativeFieldIO.H"
+#include "io/VTKWriter.H"
+#include "profiling/PhaseTimers.H"
+#include "time/Time.H"
+#include "dictionary/Dictionary.H"
+#include "runTimeSelection/RunTimeSelection.H"
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+using namespace sphdem;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+// A word list "(a b c)" or "a b c" from the command line.
+std::vector<std::string> words(const std::string& text)
+{
+    std::string clean = text;
+    std::replace(clean.begin(), clean.end(), '(', ' ');
+    std::replace(clean.begin(), clean.end(), ')', ' ');
+    std::istringstream is(clean);
+    std::vector<std::string> w;
+    for (std::string s; is >> s;) w.push_back(s);
+    return w;
+}
+
+// The case's time directories that -time / -latestTime select (all by default).
+std::vector<std::pair<double, std::string>> selectTimes(const ArgList& args)
+{
+    const auto all = Time::timeDirectories(args.caseDir());
+    if (all.empty()) throw FatalError(args.caseDir().string(), 0, "the case has no time directory");
+    if (args.found("latestTime")) return {all.back()};
+    if (!args.found("time")) return all;
+    std::vector<std::pair<double, double>> ranges;
+    std::string spec = args.option("time");
+    std::replace(spec.begin(), spec.end(), ',', ' ');
+    std::istringstream is(spec);
+    for (std::string item; is >> item;)
+    {
+        const auto colon = item.find(':');
+        try
+        {
+            const double lo = colon == 0 ? -std::numeric_limits<double>::max() : std::stod(item.substr(0, colon));
+            const double hi = colon == std::string::npos ? lo
+                              : colon + 1 == item.size() ? std::numeric_limits<double>::max() : std::stod(item.substr(colon + 1));
+            ranges.emplace_back(lo, hi);
+        }
+        catch (const std::exception&)
+        {
+            throw FatalError("-time '" + args.option("time") + "': expected times and ranges such as 0.1,0.5:1 (found '" + item + "')");
+        }
+    }
+    std::vector<std::pair<double, std::string>> chosen;
+    for (const auto& t : all)
+        for (const auto& [lo, hi] : ranges)
+            if (t.first >= lo - 1e-12 * std::max(1.0, std::abs(lo)) && t.first <= hi + 1e-12 * std::max(1.0, std::abs(hi)))
+            {
+                chosen.push_back(t);
+                break;
+            }
+    if (chosen.empty()) throw FatalError("-time '" + args.option("time") + "': no time directory of the case matches");
+    return chosen;
+}
+
+// The time index a solver recorded in <time>/uniform/time, or the time's position in the list.
+long timeIndex(const fs::path& timeDir, long fallback)
+{
+    const fs::path state = timeDir / "uniform" / "time";
+    return fs::exists(state) ? long(Dictionary::read(state).get<label>("index")) : fallback;
+}
+
+template<int Dim>
+void convert(const ArgList& args, const std::vector<std::pair<double, std::string>>& times)
+{
+    const fs::path caseDir = args.caseDir();
+    const std::vector<std::string> onlySets = args.found("sets") ? words(args.option("sets")) : std::vector<std::string>{};
+    const std::vector<std::string> onlyFields = args.found("fields") ? words(args.option("fields")) : std::vector<std::string>{};
+    // Check every selected time's sets and fields before writing anything.
+    std::vector<std::vector<ParticleSet<Dim>>> data;
+    for (const auto& [t, name] : times)
+    {
+        data.push_back(readTimeDirectory<Dim>(caseDir / name));
+        std::vector<std::string> names, fields;
+        for (const auto& s : data.back())
+        {
+            names.push_back(s.name());
+            fields.insert(fields.end(), s.fieldNames().begin(), s.fieldNames().end());
+        }
+        for (const std::string& s : onlySets)
+            if (std::find(names.begin(), names.end(), s) == names.end())
+                unknownSelection("particle set", s, names, (caseDir / name).string(), 0, "-sets");
+        for (const std::string& f : onlyFields)
+            if (std::find(fields.begin(), fields.end(), f) == fields.end())
+            {
+                std::sort(fields.begin(), fields.end());
+                fields.erase(std::unique(fields.begin(), fields.end()), fields.end());
+                unknownSelection("field", f, fields, (caseDir / name).string(), 0, "-fields");
+            }
+    }
+    std::map<std::string, PVDSeries> series;
+    for (std::size_t k = 0; k < times.size(); ++k)
+    {
+        const long index = timeIndex(caseDir / times[k].second, long(k));
+        for (const ParticleSet<Dim>& set : data[k])
+        {
+            if (!onlySets.empty() && std::find(onlySets.begin(), onlySets.end(), set.name()) == onlySets.end()) continue;
+            std::vector<std::string> fields;  // those of the set that were asked for (all by default)
+            for (const std::string& f : onlyFields)
+                if (set.hasField(f)) fields.push_back(f);
+            if (!onlyFields.empty() && fields.empty()) fields.push_back("id");  // positions and ids only
+            const std::string file = set.name() + "_" + std::to_string(index) + ".vtp";
+            writeVTP(set, caseDir / "VTK" / file, fields);
+            auto it = series.find(set.name());
+            if (it == series.end())
+                it = series.emplace(set.name(), PVDSeries(caseDir / "VTK" / (set.name() + ".pvd"), std::numeric_limits<double>::max())).first;
+            it->second.add(times[k].first, file);
+            std::cout << "    " << set.name() << " at " << times[k].second << ": " << set.size() << " particles -> VTK/" << file << '\n';
+        }
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        ArgList args("sphdemToVTK", "Writes the case's time directories to VTK (VTK/<set>_<index>.vtp, VTK/<set>.pvd) for ParaView.");
+        args.addOption("time", "ranges", "times to convert: values and inclusive ranges, e.g. '0.1,0.5:1' or ':0.2'", "Time selection");
+        args.addBoolOption("latestTime", "convert the latest time only", "Time selection");
+        args.addOption("sets", "(names)", "only these particle sets, e.g. '(water beads)'");
+        args.addOption("fields", "(names)", "only these fields (positions always), e.g. '(p U)'");
+        args.addNote("The series VTK/<set>.pvd keep the entries of times not converted; a converted time replaces its entry.");
+        if (!args.parse(argc, argv)) return 0;
+        args.printBanner(std::cout);
+        const auto start = std::chrono::steady_clock::now();
+        PhaseTimers timers;
+        const auto times = selectTimes(args);
+        std::cout << "Converting " << times.size() << " time(s)\n";
+        {
+            PhaseTimers::Scope s(timers, timers.phase("output"));
+            if (timeDirectoryDimension(args.caseDir() / times.front().second) == 2) convert<2>(args, times);
+            else convert<3>(args, times);
+        }
+        timers.report(std::cout, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        std::cout << "\nEnd\n";
+        return 0;
+    }
+    catch (const std::exception& e)
+    {
+        return reportFatalError(e);
+    }
+}
