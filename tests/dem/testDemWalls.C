@@ -186,3 +186,38 @@ TEST(DemWalls, BoxInsideAndOutside)
     EXPECT_EQ(t.nWallContacts(), 1u);
     EXPECT_LT(o.grains.field<Vector3>("force")[0].normalized().dot(Vector3(-1, 0, 1).normalized()) - 1, 1e-12);
 }
+
+// The grains' load on a wall (what the forces function object reports): two grains resting on
+// the floor, settled for 0.5 s (restitution 0.5: at rest within 1e-6 of their weight), press on
+// it with their weight, in 2D per unit depth (a grain a sphere in a slab d thick: m g / d); the
+// side wall they do not touch carries nothing; an unknown wall is refused, listing the walls.
+TEST(DemWalls, WallLoadIsTheRestingGrainsWeight)
+{
+    for (int dim : {2, 3})
+    {
+        const std::string walls = dim == 2 ? "walls { floor { type plane; point (0 0); normal (0 1); } side { type plane; point (0.1 0); normal (-1 0); } }"
+                                           : "walls { floor { type plane; point (0 0 0); normal (0 1 0); } side { type plane; point (0.1 0 0); normal (-1 0 0); } }";
+        double load = 0, side = 0, weight = 0;
+        if (dim == 2)
+        {
+            DemTestCase<2> c;
+            c.add(Vector2(0.02, d / 2), d), c.add(Vector2(0.05, d / 2), d);
+            auto& dem = c.start(contacts + "shape2D sphere;\n" + walls, Vector2(0, -g));
+            for (int k = 0; k < 500; ++k) dem.advance(1e-3);
+            load = -dem.wallLoad("floor").y(), side = dem.wallLoad("side").norm();
+            weight = 2 * 2500 * M_PI / 6 * d * d * d * g / d;
+            EXPECT_NE(errorOf([&] { dem.wallLoad("lid"); }).find("(floor side)"), std::string::npos);
+        }
+        else
+        {
+            DemTestCase<3> c;
+            c.add(Vector3(0.02, d / 2, 0.01), d), c.add(Vector3(0.05, d / 2, 0.01), d);
+            auto& dem = c.start(contacts + walls, Vector3(0, -g, 0));
+            for (int k = 0; k < 500; ++k) dem.advance(1e-3);
+            load = -dem.wallLoad("floor").y(), side = dem.wallLoad("side").norm();
+            weight = 2 * 2500 * M_PI / 6 * d * d * d * g;
+        }
+        EXPECT_NEAR(load / weight, 1, 1e-6) << dim << "D";
+        EXPECT_EQ(side, 0) << dim << "D";
+    }
+}

@@ -6,6 +6,7 @@
 // from a whole ISPH run: tutorials/hydrostaticTank checks them against 1/2 rho g H^2.)
 
 #include "FunctionObjectList.H"
+#include "sampling/WaterSampler.H"
 #include "testHelpers.H"
 
 #include <gtest/gtest.h>
@@ -253,4 +254,18 @@ TEST(FunctionObjects, BadEntriesAreRefused)
     EXPECT_NE(wall.find("functions.f.demWalls"), std::string::npos) << wall;
     EXPECT_NE(wall.find("(left right)"), std::string::npos) << wall;
     EXPECT_FALSE(std::filesystem::exists(dir / "postProcessing")) << "nothing is written before a first measurement";
+}
+
+// The walls count as filled space: on the floor (0.2 dx above it) the water fills 0.62 of the
+// kernel, with the floor's wall particles its share of the rest is 1 (bound 2%, the lattice's
+// Shepard error; measured 0.992); without them it is 0.62, so the test tells the two apart.
+TEST(FunctionObjects, WallsCountAsFilledSpaceInTheSampler)
+{
+    const ParticleSet<2> w = water(), floor = floorWall();
+    const Vector2 x(0.05, 0.2 * dx);
+    const double withWalls = WaterSampler<2>(w, h, rho, {&floor}, dx * dx).at(x).wet;
+    const double without = WaterSampler<2>(w, h, rho).at(x).wet;
+    std::cout << "water's share of the kernel 0.2 dx above the floor: " << withWalls << " with the walls, " << without << " without\n";
+    EXPECT_NEAR(withWalls, 1, 0.02);
+    EXPECT_LT(without, 0.8);
 }

@@ -32,8 +32,8 @@ template<class Kernel>
 double GrainFluidExchange<Dim>::wallFill(const Kernel& kernel, const Vector<Dim>& x) const
 {
     if (walls_.empty()) return 0;
-    const Domain<Dim>& box = wallCells_.domain();
-    if (((x - box.lower).array() < 0).any() || ((x - box.upper).array() > 0).any()) return 0;  // beyond the walls' reach
+    // The cell list clamps a query from beyond its box into the edge cells, and the distance
+    // test keeps the sum exact there.
     double fill = 0;
     wallCells_.forNeighbourCells(wallCells_.cellCoordinates(x), [&](long cell) {
         for (unsigned k = wallCells_.cellStart()[std::size_t(cell)]; k < wallCells_.cellStart()[std::size_t(cell) + 1]; ++k)

@@ -493,6 +493,7 @@ void DemSolver<Dim>::advance(double dt, GrainLoads<Dim>* loads)
     {
         time_ += dt;
         lastSubSteps_ = 0;
+        wallLoad_.assign(walls_.size(), Vector<Dim>::Zero());  // no grains, no load
         return;
     }
     const long n = std::max(1L, long(std::ceil(dt / subStep() * (1 - 1e-12))));

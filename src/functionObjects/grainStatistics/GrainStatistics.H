@@ -1,7 +1,8 @@
 #pragma once
 // grainStatistics: the grains as a whole,
 //     grains { type grainStatistics; writeControl timeStep; writeInterval 10; }
-// Columns: count; the mean velocity Ux Uy [Uz] [m/s]; maxSpeed [m/s]; the translational and
+// Columns: count; the mean velocity Ux Uy [Uz] [m/s] (the plain average over the grains);
+// maxSpeed [m/s]; the translational and
 // rotational kinetic energy [J] of the grains as simulated (in 2D the spheres of the slab, not
 // per unit depth); the centre of mass x y [z] [m]. A grain-free step reads count 0 and nan.
 

@@ -40,7 +40,8 @@ std::vector<double> WaterLevel<Dim>::measure(const RunState<Dim>& s)
     std::vector<double> heights(locations_.size(), 0.0);
     if (!s.water || s.water->size() == 0) return heights;
     if (!(s.gravity.norm() > 0))
-        throw FatalError("function object '" + this->name() + "' (waterLevel): gravity is zero, so no direction is up");
+        throw FatalError("constant/g", 0, "entry 'value': gravity is zero, so function object '" + this->name()
+                         + "' (waterLevel) has no direction up to measure along");
     const Vector<Dim> up = -s.gravity.normalized();
     const WaterSampler<Dim> sampler(*s.water, s.smoothingLength, s.rho, s.wallSets, std::pow(s.spacing, Dim));
     double top = -1e300;

@@ -76,7 +76,8 @@ public:
     // pair terms the water felt from it, so the walls' total balances the water's momentum.
     // Pressure: the conservative gradient's ghost-pressure terms (with pressureGradient corrected
     // the walls act through no pair term, and these same terms are an estimate of their push);
-    // viscous: the mirrored wall velocity's terms, at the end-of-step velocity.
+    // viscous: the mirrored wall velocity's terms, at the end-of-step velocity (in a fixed porous
+    // medium without the point-implicit resistance's 1/D, which also damps them there).
     void wallForces(std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous) const;
 
 private:

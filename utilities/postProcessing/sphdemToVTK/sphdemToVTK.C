@@ -77,7 +77,8 @@ std::vector<std::pair<double, std::string>> selectTimes(const ArgList& args)
     return chosen;
 }
 
-// The time index a solver recorded in <time>/uniform/time, or the time's position in the list.
+// The time index a solver recorded in <time>/uniform/time, or the time's position among all the
+// case's times (not among those selected: file names must not collide across conversions).
 long timeIndex(const fs::path& timeDir, long fallback)
 {
     const fs::path state = timeDir / "uniform" / "time";
@@ -112,10 +113,12 @@ void convert(const ArgList& args, const std::vector<std::pair<double, std::strin
                 unknownSelection("field", f, fields, (caseDir / name).string(), 0, "-fields");
             }
     }
+    const auto all = Time::timeDirectories(caseDir);
     std::map<std::string, PVDSeries> series;
     for (std::size_t k = 0; k < times.size(); ++k)
     {
-        const long index = timeIndex(caseDir / times[k].second, long(k));
+        const auto position = std::find_if(all.begin(), all.end(), [&](const auto& t) { return t.second == times[k].second; });
+        const long index = timeIndex(caseDir / times[k].second, long(position - all.begin()));
         for (const ParticleSet<Dim>& set : data[k])
         {
             if (!onlySets.empty() && std::find(onlySets.begin(), onlySets.end(), set.name()) == onlySets.end()) continue;
