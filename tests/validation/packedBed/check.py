@@ -10,15 +10,16 @@ by under 10%), against Ergun's for the measured superficial velocity U = <eps v_
 eps of the bed's interior (farther than h_c = 3d from the walls and the bed's ends),
     dp/L = 150 mu (1 - eps)^2 U / (eps^3 d^2) + 1.75 rho (1 - eps) U^2 / (eps^3 d),
 read three ways:
-- taps (bound 5%, the issue's; measured -1.3% +- 1.7%): the mean pressures of two bands of clear
+- taps (bound 5%, the issue's; measured -1.3% +- 1.7% and +0.2% +- 1.8% on two builds that differ
+  in round-off only): the mean pressures of two bands of clear
   water (two spacings thick) h_c beyond the bed's ends, as a permeameter's pressure taps read them,
   over the bed's equivalent length L = N V_s / (W (1 - eps)),
       dp/L = ((p_below - p_above) - (G_y + rho g)(y_above - y_below)) / L;
   the bed's ends, where the porosity is smoothed over h_c, resist less than a sharp bed's (6% low
   on a bed of 22 d, so the bed is 44 d long);
-- momentum (bound 5%; measured -3.1%): the water's momentum over the period, dp/L = -(G_y + rho g) H / L
+- momentum (bound 5%; measured -3.1%, -3.2%): the water's momentum over the period, dp/L = -(G_y + rho g) H / L
   (H the period), which also counts the side walls' friction as bed drag;
-- interior slope (bound 10%; measured +3.9% +- 3.0%): the slope of the water's pressure in the
+- interior slope (bound 10%; measured +3.9% +- 3.0%, +6.0% +- 3.3%): the slope of the water's pressure in the
   bed's interior, dp/L = -dp/dy - G_y - rho g (G_y the imposed mean gradient). Noisier (one write
   time's slope scatters by +-27%), and biased where the particles' volumes vary (in the bed
   0.39-0.87 of the clear-water mass as water circulates through the period): the conservative
