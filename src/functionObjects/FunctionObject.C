@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <iomanip>
-#include <sstream>
 
 namespace sphdem
 {
@@ -30,27 +29,6 @@ FunctionObject<Dim>::FunctionObject(const std::string& name, const Dictionary& d
         interval_ = double(dict.getCheckedOrDefault<label>("writeInterval", 1, [](label n) { return n >= 1; }, "a number of steps >= 1"));
     else if (control_ == WriteControl::runTime)
         interval_ = dict.getChecked<double>("writeInterval", [](double t) { return t > 0; }, "an interval of simulated time > 0 [s]");
-}
-
-template<int Dim>
-std::vector<Vector<Dim>> FunctionObject<Dim>::readPoints(const std::string& key) const
-{
-    const auto points = dict_.get<std::vector<Vector<Dim>>>(key);
-    if (points.empty()) throw FatalError(dict_.find(key)->file, dict_.find(key)->line, where(key) + ": expected at least one point");
-    return points;
-}
-
-template<int Dim>
-std::vector<std::string> FunctionObject<Dim>::pointLines(const std::string& label, const std::vector<Vector<Dim>>& points)
-{
-    std::vector<std::string> lines;
-    for (std::size_t k = 0; k < points.size(); ++k)
-    {
-        std::ostringstream os;
-        os << label << ' ' << k << " (" << points[k].transpose() << ")";
-        lines.push_back(os.str());
-    }
-    return lines;
 }
 
 template<int Dim>

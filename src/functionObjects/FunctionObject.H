@@ -87,9 +87,6 @@ protected:
     virtual std::vector<double> measure(const RunState<Dim>& state) = 0;
 
     const Dictionary& dict() const { return dict_; }
-    // A non-empty list of points from the dictionary; "<label> k (x y)" header lines for them.
-    std::vector<Vector<Dim>> readPoints(const std::string& key) const;
-    static std::vector<std::string> pointLines(const std::string& label, const std::vector<Vector<Dim>>& points);
     // "x", "y", "z" for column names.
     static const char* axisName(int d) { return d == 0 ? "x" : d == 1 ? "y" : "z"; }
     // "entry 'functions.<name>.<key>'" for messages (the kept copy of the dictionary has no parent).

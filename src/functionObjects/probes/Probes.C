@@ -12,9 +12,8 @@ namespace sphdem
 
 template<int Dim>
 Probes<Dim>::Probes(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context)
-    : FunctionObject<Dim>(name, dict, context)
+    : PointFunctionObject<Dim>(name, dict, context, "probeLocations", "Probe")
 {
-    locations_ = this->readPoints("probeLocations");
     const std::vector<std::string> valid{"U", "p", "porosity"};
     for (const std::string& f : dict.getOrDefault<std::vector<std::string>>("fields", valid))
     {
@@ -26,16 +25,10 @@ Probes<Dim>::Probes(const std::string& name, const Dictionary& dict, const Funct
 }
 
 template<int Dim>
-std::vector<std::string> Probes<Dim>::describe(const RunState<Dim>&) const
-{
-    return this->pointLines("Probe", locations_);
-}
-
-template<int Dim>
 std::vector<std::string> Probes<Dim>::columns(const RunState<Dim>&) const
 {
     std::vector<std::string> c;
-    for (std::size_t k = 0; k < locations_.size(); ++k)
+    for (std::size_t k = 0; k < this->points().size(); ++k)
     {
         const std::string tag = "(" + std::to_string(k) + ")";
         if (p_) c.push_back("p" + tag);
@@ -52,7 +45,7 @@ std::vector<double> Probes<Dim>::measure(const RunState<Dim>& s)
     std::vector<double> v;
     if (!s.water) return v;  // no water: every column nan
     const WaterSampler<Dim> sampler(*s.water, s.smoothingLength, s.rho, s.wallSets, std::pow(s.spacing, Dim));
-    for (const Vector<Dim>& x : locations_)
+    for (const Vector<Dim>& x : this->points())
     {
         const WaterSample<Dim> w = sampler.at(x);
         const bool wet = w.wet >= 0.5;

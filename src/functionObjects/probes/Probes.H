@@ -5,24 +5,22 @@
 // (default all three). A probe whose kernel the water fills less than half of (walls aside: in
 // the air, or beyond a splash) reads nan: a value there would be an extrapolation.
 
-#include "FunctionObject.H"
+#include "sampling/PointFunctionObject.H"
 
 namespace sphdem
 {
 
 template<int Dim>
-class Probes : public FunctionObject<Dim>
+class Probes : public PointFunctionObject<Dim>
 {
 public:
     Probes(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context);
 
 protected:
-    std::vector<std::string> describe(const RunState<Dim>& state) const override;
     std::vector<std::string> columns(const RunState<Dim>& state) const override;
     std::vector<double> measure(const RunState<Dim>& state) override;
 
 private:
-    std::vector<Vector<Dim>> locations_;
     bool p_ = false, U_ = false, porosity_ = false;
 };
 

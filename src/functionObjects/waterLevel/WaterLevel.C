@@ -12,16 +12,14 @@ namespace sphdem
 
 template<int Dim>
 WaterLevel<Dim>::WaterLevel(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context)
-    : FunctionObject<Dim>(name, dict, context)
-{
-    locations_ = this->readPoints("locations");
-}
+    : PointFunctionObject<Dim>(name, dict, context, "locations", "Gauge")
+{}
 
 template<int Dim>
-std::vector<std::string> WaterLevel<Dim>::describe(const RunState<Dim>&) const
+std::vector<std::string> WaterLevel<Dim>::describe(const RunState<Dim>& s) const
 {
     std::vector<std::string> lines{"height of the free surface above each gauge's foot, against gravity [m]"};
-    const std::vector<std::string> points = this->pointLines("Gauge", locations_);
+    const std::vector<std::string> points = PointFunctionObject<Dim>::describe(s);
     lines.insert(lines.end(), points.begin(), points.end());
     return lines;
 }
@@ -30,14 +28,14 @@ template<int Dim>
 std::vector<std::string> WaterLevel<Dim>::columns(const RunState<Dim>&) const
 {
     std::vector<std::string> c;
-    for (std::size_t k = 0; k < locations_.size(); ++k) c.push_back("height(" + std::to_string(k) + ")");
+    for (std::size_t k = 0; k < this->points().size(); ++k) c.push_back("height(" + std::to_string(k) + ")");
     return c;
 }
 
 template<int Dim>
 std::vector<double> WaterLevel<Dim>::measure(const RunState<Dim>& s)
 {
-    std::vector<double> heights(locations_.size(), 0.0);
+    std::vector<double> heights(this->points().size(), 0.0);
     if (!s.water || s.water->size() == 0) return heights;
     if (!(s.gravity.norm() > 0))
         throw FatalError("constant/g", 0, "entry 'value': gravity is zero, so function object '" + this->name()
@@ -47,9 +45,9 @@ std::vector<double> WaterLevel<Dim>::measure(const RunState<Dim>& s)
     double top = -1e300;
     for (const auto& x : s.water->position()) top = std::max(top, x.dot(up));
     const double step = 0.25 * s.spacing, support = 2 * s.smoothingLength;
-    for (std::size_t k = 0; k < locations_.size(); ++k)
+    for (std::size_t k = 0; k < this->points().size(); ++k)
     {
-        const Vector<Dim>& foot = locations_[k];
+        const Vector<Dim>& foot = this->points()[k];
         const double range = top + support - foot.dot(up);
         bool wasWet = false;
         for (double z = 0; z <= range; z += step)

@@ -7,13 +7,13 @@
 // foot: exact on a flat surface of a lattice, and blind to spray above the water. Sampled every
 // quarter spacing, then bisected to a hundredth of a spacing. A dry gauge reads 0.
 
-#include "FunctionObject.H"
+#include "sampling/PointFunctionObject.H"
 
 namespace sphdem
 {
 
 template<int Dim>
-class WaterLevel : public FunctionObject<Dim>
+class WaterLevel : public PointFunctionObject<Dim>
 {
 public:
     WaterLevel(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context);
@@ -22,9 +22,6 @@ protected:
     std::vector<std::string> describe(const RunState<Dim>& state) const override;
     std::vector<std::string> columns(const RunState<Dim>& state) const override;
     std::vector<double> measure(const RunState<Dim>& state) override;
-
-private:
-    std::vector<Vector<Dim>> locations_;
 };
 
 }  // namespace sphdem
