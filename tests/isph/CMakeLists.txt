@@ -1,1 +1,2 @@
 sphdem_test(testPressureSolvers SOURCES testPressureSolvers.C DEPENDS isph LABELS isph)
+sphdem_test(testOutlets SOURCES testOutlets.C DEPENDS isph LABELS isph)

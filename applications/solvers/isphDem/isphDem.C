@@ -12,6 +12,7 @@
 #include "io/ParticleOutput.H"
 #include "profiling/PhaseTimers.H"
 #include "case/CaseSettings.H"
+#include "openBoundaries/Outlets.H"
 #include "projection/IsphSolver.H"
 #include "PorousMedium.H"
 #include "step/SphDemCoupling.H"
@@ -126,6 +127,8 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
                   << isphSettings.densityRelaxation << "\n";
         if (medium) std::cout << medium->describe() << "\n";
     }
+    Outlets<Dim> outlets = water ? Outlets<Dim>::read(caseDir) : Outlets<Dim>();
+    if (!outlets.empty()) std::cout << outlets.summary() << '\n';
     std::unique_ptr<DemSolver<Dim>> dem;
     if (grains)
     {
@@ -194,6 +197,16 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
             isph->step(time.deltaT());
             isph->lastSolve().print(std::cout, "p");
             std::cout << "Free-surface particles = " << isph->nFreeSurface() << ", max |U| = " << isph->maxSpeed() << '\n';
+            if (!outlets.empty())
+            {
+                outlets.apply(*water);
+                outlets.report(std::cout);
+                if (water->size() == 0)
+                {
+                    std::cout << "All the water has left through the outlets: writing this time and stopping\n";
+                    time.writeAndStop();
+                }
+            }
             // The implicit resistance has no step limit; an explicit one would need dt < 2 / rate.
             if (medium && isph->resistanceRate() > 0)
                 std::cout << "Porous resistance: fastest decay " << isph->resistanceRate() << " 1/s (explicit limit "
