@@ -44,8 +44,13 @@ struct RunState
     double spacing = 0;                              // the water's lattice spacing [m]
     double rho = 1000;                               // the water's reference density [kg/m^3]
     Vector<Dim> gravity = Vector<Dim>::Zero();
-    // The water's force on each wall particle (the joined walls), pressure and viscous [N; 2D N/m].
-    std::function<void(std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous)> waterOnWalls;
+    // The water's force on each wall particle (the joined walls) at this step [N; 2D N/m]; the
+    // solver evaluates it once per step, however many forces objects ask.
+    struct WallForces
+    {
+        std::vector<Vector<Dim>> pressure, viscous;
+    };
+    std::function<const WallForces&()> waterOnWalls;
     // The grains' contact force on the DEM wall of that name (constant/demProperties walls) [N; 2D N/m].
     std::function<Vector<Dim>(const std::string& wall)> grainsOnWall;
     // The grains' rotational kinetic energy [J] (the DEM knows their moments of inertia).

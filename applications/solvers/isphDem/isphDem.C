@@ -165,7 +165,10 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         state.spacing = isph->spacing();
         state.rho = isphSettings.rho0;
         state.gravity = isphSettings.gravity;
-        state.waterOnWalls = [&](std::vector<Vector<Dim>>& p, std::vector<Vector<Dim>>& v) { isph->wallForces(p, v); };
+        state.waterOnWalls = [&, forces = typename RunState<Dim>::WallForces(), step = -1L]() mutable -> const typename RunState<Dim>::WallForces& {
+            if (step != time.timeIndex()) isph->wallForces(forces.pressure, forces.viscous), step = time.timeIndex();
+            return forces;
+        };
     }
     else if (grains) state.gravity = readGravity<Dim>(caseDir);
     if (dem)

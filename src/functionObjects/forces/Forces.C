@@ -84,9 +84,9 @@ std::vector<double> Forces<Dim>::measure(const RunState<Dim>& s)
     Vector<Dim> pressure = Vector<Dim>::Zero(), viscous = Vector<Dim>::Zero(), grains = Vector<Dim>::Zero();
     if (s.waterOnWalls)
     {
-        s.waterOnWalls(pressure_, viscous_);
-        for (std::size_t w = 0; w < pressure_.size() && w < selected_.size(); ++w)
-            if (selected_[w]) pressure += pressure_[w], viscous += viscous_[w];
+        const auto& water = s.waterOnWalls();
+        for (std::size_t w = 0; w < water.pressure.size() && w < selected_.size(); ++w)
+            if (selected_[w]) pressure += water.pressure[w], viscous += water.viscous[w];
     }
     for (const std::string& w : demWalls_) grains += s.grainsOnWall(w);
     std::vector<double> v;

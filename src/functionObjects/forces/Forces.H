@@ -38,7 +38,6 @@ private:
     bool box_ = false;
     Vector<Dim> lower_, upper_;
     std::vector<char> selected_;  // per particle of the joined walls
-    std::vector<Vector<Dim>> pressure_, viscous_;
 };
 
 }  // namespace sphdem
