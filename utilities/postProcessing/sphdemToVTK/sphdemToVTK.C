@@ -27,16 +27,11 @@ namespace fs = std::filesystem;
 namespace
 {
 
-// A word list "(a b c)" or "a b c" from the command line.
-std::vector<std::string> words(const std::string& text)
+// A word list "(a b c)" (or "a b c") from the command line, read as a dictionary list.
+std::vector<std::string> words(const std::string& option, const std::string& text)
 {
-    std::string clean = text;
-    std::replace(clean.begin(), clean.end(), '(', ' ');
-    std::replace(clean.begin(), clean.end(), ')', ' ');
-    std::istringstream is(clean);
-    std::vector<std::string> w;
-    for (std::string s; is >> s;) w.push_back(s);
-    return w;
+    const std::string list = text.find('(') == std::string::npos ? "(" + text + ")" : text;
+    return Dictionary::parse(option + " " + list + ";", "-" + option).get<std::vector<std::string>>(option);
 }
 
 // The case's time directories that -time / -latestTime select (all by default).
@@ -89,8 +84,8 @@ template<int Dim>
 void convert(const ArgList& args, const std::vector<std::pair<double, std::string>>& times)
 {
     const fs::path caseDir = args.caseDir();
-    const std::vector<std::string> onlySets = args.found("sets") ? words(args.option("sets")) : std::vector<std::string>{};
-    const std::vector<std::string> onlyFields = args.found("fields") ? words(args.option("fields")) : std::vector<std::string>{};
+    const std::vector<std::string> onlySets = args.found("sets") ? words("sets", args.option("sets")) : std::vector<std::string>{};
+    const std::vector<std::string> onlyFields = args.found("fields") ? words("fields", args.option("fields")) : std::vector<std::string>{};
     // Check every selected time's sets and fields before writing anything.
     std::vector<std::vector<ParticleSet<Dim>>> data;
     for (const auto& [t, name] : times)
