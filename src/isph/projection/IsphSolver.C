@@ -105,6 +105,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
 {
     lastDt_ = dt;
     const std::size_t nf = fluid_.size();
+    if (imposed_ && (imposed_->imposed.size() != nf || imposed_->velocity.size() != nf || imposed_->pressure.size() != nf))
+        throw FatalError("the imposed water (an inlet's buffer) is not sized like water set '" + fluid_.name() + "'");
     const std::size_t nw = walls_ ? walls_->size() : 0;
     auto& x = fluid_.position();
     auto& u = fluid_.template field<Vector<Dim>>("U");
@@ -173,6 +175,12 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
+            if (isImposed(i))
+            {
+                uStar_[i] = imposed_->velocity[i];
+                if (porous) kappa_[i] = 1;
+                continue;
+            }
             const double bodyFactor = cr ? 1.0 / (*cr)[i] : 1.0, viscousFactor = (nuFactor ? (*nuFactor)[i] : 1.0) * bodyFactor;
             Vector<Dim> a = bodyFactor * (couplingAcceleration_ ? Vector<Dim>(body + (*couplingAcceleration_)[i]) : body);
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
@@ -251,7 +259,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         row_.assign(nf, -1);
         long rows = 0;
         for (std::size_t i = 0; i < nf; ++i)
-            if (surface[i] == 0) row_[i] = rows++;
+            if (surface[i] == 0 && !isImposed(i)) row_[i] = rows++;
         nSurface_ = nf - std::size_t(rows);
         rhs_.setZero(rows);
         pressure_.resize(rows);
@@ -268,7 +276,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             if (ri < 0) continue;
             std::pair<int, double>* row = rowEntries_.data() + pairs_.begin(i) + i;
             int length = 0;
-            double diagonal = 0, divergence = 0, wallFlux = 0;
+            double diagonal = 0, divergence = 0, wallFlux = 0, givenFlux = 0;
             for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
             {
                 const unsigned j = pairs_.neighbours[q];
@@ -295,6 +303,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                                          : volume_[j] * (uStar_[j] - uStar_[i]).dot(gradW);
                     diagonal -= A;
                     if (row_[j] >= 0) row[length++] = {int(row_[j]), A};
+                    else if (isImposed(j) && surface[j] == 0) givenFlux += A * imposed_->pressure[j];  // Dirichlet p_j
                 }
                 else
                 {
@@ -321,7 +330,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             // Moving grains: div(eps u) = -d eps/dt (water leaves where grains gather).
             if (porosityRate_) divergence += (*porosityRate_)[i];
             const double source = divergence / dt + (porous ? eps[i] : 1.0) * alpha * (1 - densityRatio_[i]) / (dt * dt);
-            rhs_[ri] = -rho0 * source + wallFlux;
+            rhs_[ri] = -rho0 * source + wallFlux - givenFlux;
             pressure_[ri] = p[i];
         }
         matrix_.resize(rows, rows);
@@ -362,7 +371,9 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         // Water in these flows does not sustain tension: a negative pressure (a thin tongue of
         // water leaving a wall, a front tip beside the floor) is cut to zero, or it pulls those
         // few particles apart (measured: -7500 Pa at a dam-break tip, then blow-up).
-        for (std::size_t i = 0; i < nf; ++i) p[i] = row_[i] >= 0 ? pressure_[row_[i]] : 0.0;
+        const auto& surface = fluid_.template field<scalar>("freeSurface");
+        for (std::size_t i = 0; i < nf; ++i)
+            p[i] = row_[i] >= 0 ? pressure_[row_[i]] : isImposed(i) && surface[i] == 0 ? imposed_->pressure[i] : 0.0;
         // A pinned cluster (no free surface) has a free pressure level: lift it so that its
         // lowest pressure is zero, so that the cut below does not change its gradients.
         if (!pinned_.empty())
@@ -381,6 +392,13 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
+            if (isImposed(i))
+            {
+                u[i] = imposed_->velocity[i];
+                maxSpeed = std::max(maxSpeed, u[i].norm());
+                rho[i] = rho0 * (porous ? eps[i] : 1.0) * densityRatio_[i];
+                continue;
+            }
             const Vector<Dim> gradP = conservative ? conservativeGradient(kernel, i, dt, wallNormal, porous, [](std::size_t, const Vector<Dim>&) {})
                                                    : correctedGradient(kernel, i);
             Vector<Dim> uNew = uStar_[i] - (porous ? dt * kappa_[i] : dt) / rho0 * gradP;
@@ -400,6 +418,9 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         }
         shift_.assign(nf, Vector<Dim>::Zero());
         if (settings_.shiftingCoefficient > 0) computeShift(kernel, dt);
+        if (imposed_)
+            for (std::size_t i = 0; i < nf; ++i)
+                if (isImposed(i)) shift_[i].setZero();  // a buffer moves as a lattice
         for (std::size_t i = 0; i < nf; ++i)
         {
             x[i] = xOld_[i] + dt * u[i] + shift_[i];
@@ -546,6 +567,7 @@ void IsphSolver<Dim>::wallForcesWith(const Kernel& kernel, std::vector<Vector<Di
     const double rho0 = settings_.rho0, nu = settings_.nu, eta2 = 0.01 * h_ * h_;
     for (std::size_t i = 0; i < nf && i < pairs_.nParticles(); ++i)
     {
+        if (isImposed(i)) continue;
         // The water's acceleration from a wall term is -(kappa / rho0) term: the wall gets the opposite force.
         const double k = porous ? kappa_[i] : 1.0;
         conservativeGradient(kernel, i, lastDt_, wallNormal, porous,
@@ -613,7 +635,7 @@ void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scal
     int next = 0;
     for (std::size_t start = 0; start < nf; ++start)
     {
-        if (surface[start] > 0 || cluster_[start] >= 0) continue;
+        if (surface[start] > 0 || isImposed(start) || cluster_[start] >= 0) continue;
         bool touchesSurface = false;
         std::size_t lowest = start;
         stack.assign(1, start);
@@ -629,7 +651,7 @@ void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scal
                 if (j >= nf) continue;
                 const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
                 if (r.norm() >= R || kernel.dWdr(r.norm()) == 0) continue;
-                if (surface[j] > 0) touchesSurface = true;
+                if (surface[j] > 0 || isImposed(j)) touchesSurface = true;  // both hold a given pressure
                 else if (cluster_[j] < 0)
                 {
                     cluster_[j] = next;

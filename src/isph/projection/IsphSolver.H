@@ -36,6 +36,18 @@
 namespace sphdem
 {
 
+// Water whose motion is given instead of solved: an inlet's buffer. These particles move with
+// their velocity and enter the pressure equation as Dirichlet values (0 where they lie on the
+// free surface), so the water beside them sees a full kernel support carrying the inflow's
+// velocity and pressure. Indexed like the water set.
+template<int Dim>
+struct ImposedWater
+{
+    std::vector<char> imposed;
+    std::vector<Vector<Dim>> velocity;
+    std::vector<double> pressure;
+};
+
 template<int Dim>
 class IsphSolver
 {
@@ -54,6 +66,7 @@ public:
     const SolverPerformance& lastSolve() const { return lastSolve_; }
     double spacing() const { return dx_; }
     double smoothingLength() const { return h_; }
+    double supportRadius() const { return support_; }
     double maxSpeed() const { return maxSpeed_; }
     double courantNumber(double dt) const { return maxSpeed_ * dt / h_; }
     std::size_t nFreeSurface() const { return nSurface_; }
@@ -72,8 +85,13 @@ public:
         porosityRate_ = porosityRate;
     }
 
+    // Particles whose velocity and pressure are given (see ImposedWater); kept by pointer, the
+    // caller refreshes it before each step (null: none).
+    void setImposedWater(const ImposedWater<Dim>* imposed) { imposed_ = imposed; }
+
     // The water's force on each wall particle in the last step [N; 2D N/m]: the reaction of the
-    // pair terms the water felt from it, so the walls' total balances the water's momentum.
+    // pair terms the water felt from it, so the walls' total balances the water's momentum
+    // (imposed water feels no force, so it gives none).
     // Pressure: the conservative gradient's ghost-pressure terms (with pressureGradient corrected
     // the walls act through no pair term, and these same terms are an estimate of their push);
     // viscous: the mirrored wall velocity's terms, at the end-of-step velocity (in a fixed porous
@@ -96,6 +114,7 @@ private:
     void wallForcesWith(const Kernel& kernel, std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous) const;
     template<class Kernel> Vector<Dim> correctedGradient(const Kernel& kernel, std::size_t i) const;
     void findNearestWalls();
+    bool isImposed(std::size_t i) const { return imposed_ && imposed_->imposed[i]; }
 
     ParticleSet<Dim>& fluid_;
     const ParticleSet<Dim>* walls_;
@@ -113,6 +132,7 @@ private:
     SolverPerformance lastSolve_;
     const std::vector<Vector<Dim>>* couplingAcceleration_ = nullptr;
     const std::vector<double>* porosityRate_ = nullptr;
+    const ImposedWater<Dim>* imposed_ = nullptr;  // null, or sized like the water (checked each step)
 
     // Work arrays kept between steps (no allocation once sizes settle).
     std::vector<Vector<Dim>> all_, uStar_, xOld_, shift_;
