@@ -159,9 +159,12 @@ void ParticleGenerator<Dim>::makeFluid(const Dictionary& region, const Shape<Dim
         level = h.get<double>("freeSurface");
         if (g == 0) throw FatalError(h.file(), h.line(), region.where("hydrostatic") + ": needs gravity (constant/g)");
     }
+    // A start in motion (a channel's flow, an inflow's first water); still water otherwise.
+    const Vector<Dim> velocity = region.getOrDefault<Vector<Dim>>("velocity", Vector<Dim>::Zero());
     for (std::size_t i = 0; i < points.size(); ++i)
     {
         set.position()[first + i] = points[i];
+        set.template field<Vector<Dim>>("U")[first + i] = velocity;
         set.template field<scalar>("mass")[first + i] = mass;
         set.template field<scalar>("rho")[first + i] = rho;
         if (hydrostatic) set.template field<scalar>("p")[first + i] = std::max(0.0, rho * g * (level - points[i].dot(up)));
