@@ -4,6 +4,7 @@ sphdem_library(isph
         pressureSolvers/HypreAmgSolver.C
         projection/IsphSettings.C
         projection/IsphSolver.C
+        openBoundaries/Inlets.C
         openBoundaries/Outlets.C
     DEPENDS
         particles

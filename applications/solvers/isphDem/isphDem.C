@@ -12,6 +12,7 @@
 #include "io/ParticleOutput.H"
 #include "profiling/PhaseTimers.H"
 #include "case/CaseSettings.H"
+#include "openBoundaries/Inlets.H"
 #include "openBoundaries/Outlets.H"
 #include "projection/IsphSolver.H"
 #include "PorousMedium.H"
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
+#include <numeric>
 
 using namespace sphdem;
 namespace fs = std::filesystem;
@@ -129,6 +131,13 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     }
     Outlets<Dim> outlets = water ? Outlets<Dim>::read(caseDir) : Outlets<Dim>();
     if (!outlets.empty()) std::cout << outlets.summary() << '\n';
+    Inlets<Dim> inlets = water ? Inlets<Dim>::read(caseDir, isph->spacing(), isph->supportRadius(), isphSettings.rho0, isphSettings.gravity)
+                               : Inlets<Dim>();
+    if (!inlets.empty())
+    {
+        std::cout << inlets.summary() << '\n';
+        isph->setImposedWater(&inlets.imposed());
+    }
     std::unique_ptr<DemSolver<Dim>> dem;
     if (grains)
     {
@@ -188,28 +197,37 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         else std::cout << "deltaT = " << time.deltaT() << '\n';
         std::cout << "Time = " << time.timeName() << "\n\n";
         if (dem) dem->sortByCell(time.timeIndex());
-        if (coupling)
+        // Open boundaries act between steps (so that the function objects see the water the step
+        // made): the flow's water leaves through the outlets, the inlets release what crossed
+        // their planes and refill their buffers, whose motion the solver then takes as given.
+        if (!outlets.empty())
+        {
+            outlets.apply(*water);
+            outlets.report(std::cout);
+        }
+        if (!inlets.empty())
+        {
+            inlets.feed(*water);
+            inlets.report(std::cout);
+        }
+        const bool wet = !water || water->size() > 0;
+        if (!wet)
+        {
+            std::cout << "All the water has left through the outlets: writing this time and stopping\n";
+            time.writeAndStop();
+        }
+        if (coupling && wet)
         {
             coupling->advance(*water, *dem, time.deltaT());
             if (coupling->twoWay()) isph->setCouplingTerms(&coupling->waterAcceleration(), &coupling->porosityRate());
             std::cout << coupling->stepReport() << '\n';
         }
-        if (isph)
+        if (isph && wet)
         {
             if (medium) isph->setMaxViscosityFactor(medium->apply(*water, isphSettings.nu));
             isph->step(time.deltaT());
             isph->lastSolve().print(std::cout, "p");
             std::cout << "Free-surface particles = " << isph->nFreeSurface() << ", max |U| = " << isph->maxSpeed() << '\n';
-            if (!outlets.empty())
-            {
-                outlets.apply(*water);
-                outlets.report(std::cout);
-                if (water->size() == 0)
-                {
-                    std::cout << "All the water has left through the outlets: writing this time and stopping\n";
-                    time.writeAndStop();
-                }
-            }
             // The implicit resistance has no step limit; an explicit one would need dt < 2 / rate.
             if (medium && isph->resistanceRate() > 0)
                 std::cout << "Porous resistance: fastest decay " << isph->resistanceRate() << " 1/s (explicit limit "
@@ -217,7 +235,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         }
         if (dem)
         {
-            if (!coupling) dem->advance(time.deltaT());
+            if (!coupling || !wet) dem->advance(time.deltaT());
             std::cout << "DEM: " << dem->subStepsLastAdvance() << " sub-steps of " << dem->lastSubStep() << " s, "
                       << dem->nGrainContacts() << " grain and " << dem->nWallContacts() << " wall contacts, max overlap "
                       << 100 * dem->maxOverlapRatio() << "% of d, max |U| = " << dem->maxSpeed()
@@ -254,6 +272,12 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
             warnedStep = true;
         }
         time.setDeltaT(stable);
+    }
+    if (!inlets.empty() || !outlets.empty())
+    {
+        const auto& m = water->template field<scalar>("mass");
+        std::cout << "Open boundaries: " << inlets.massIn() << " kg in, " << outlets.massOut() << " kg out, "
+                  << std::accumulate(m.begin(), m.end(), 0.0) << " kg held (with the inlets' buffers)\n";
     }
     if (stopSignal) std::cout << "Stopped by signal " << stopSignal << " after writing time " << time.timeName() << '\n';
 }

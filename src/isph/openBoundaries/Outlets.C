@@ -18,6 +18,7 @@ Outlets<Dim> Outlets<Dim>::read(const fs::path& caseDir)
     const fs::path file = caseDir / "constant" / "openBoundaries";
     if (!fs::exists(file)) return outlets;
     const Dictionary dict = Dictionary::read(file);
+    dict.warnUnknownKeys({"FoamFile", "inlets", "outlets"});  // (read with the outlets: always, where there is water)
     const Dictionary* list = dict.findDict("outlets");
     if (!list) return outlets;
     for (const Entry& e : list->entries())

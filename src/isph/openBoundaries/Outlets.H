@@ -8,7 +8,7 @@
 // with any geometry createParticles knows (box, cylinder, sphere, half-space, closed STL, ...).
 // After each step the water particles inside an outlet are removed; the mass each outlet took,
 // in the step and in total, goes to the log, so that mass in, out and held can be balanced.
-// (Inlets, which feed water at a prescribed velocity or level, are to come in the same file.)
+// Inlets, which feed water at a prescribed velocity or level, are in the same file (Inlets.H).
 
 #include "geometry/Shape.H"
 #include "particleSet/ParticleSet.H"

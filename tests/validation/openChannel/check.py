@@ -1,0 +1,73 @@
+"""Inlet (velocity): a supercritical open-channel flow, U = 1.5 m/s over H = 0.05 m (q = 0.075 m^2/s,
+Froude 2.1, so the inflow sets both depth and velocity and the flat, nearly frictionless channel
+keeps them), fed by the inlet buffer and leaving over a free overfall into an outlet. From 0.75 s
+(the flow has crossed the channel) to the end:
+  - the discharge the inlet logs, the outlet's, and the water's through four sections
+    (q = sum m u_x / (rho w) over a slab w = 0.1 m wide, averaged over the write times) within 2%
+    of U H (the issue's bound; measured within 0.5%);
+  - the depth the waterLevel gauges read, averaged, within 0.25 spacing of H (the surface is
+    located to about 0.1 spacing; measured at most 0.08);
+  - water held plus out minus in equal to the initial water (the buffers included) to the log's
+    six digits (bound 1e-5: one particle is 2.5e-4 of it)."""
+import os
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+
+project = Path(os.environ["SPHDEM_PROJECT_DIR"]) if "SPHDEM_PROJECT_DIR" in os.environ else Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(project / "utilities" / "postProcessing"))
+import sphdemPost  # noqa: E402
+
+case = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
+rho, U, H, dx, t0 = 1000.0, 1.5, 0.05, 0.005, 0.75
+q = U * H
+
+# Mass in and out against time, from the log's running totals.
+time, inflow, outflow = None, [], []
+for line in (case / "log.isphDem").read_text().splitlines():
+    if line.startswith("Time = "):
+        time = float(line.split()[2])
+    elif line.startswith("Inlets: upstream"):
+        inflow.append((time, float(re.search(r"\(total (\S+) kg\)", line).group(1))))
+    elif line.startswith("Outlets:"):
+        outflow.append((time, sum(float(x) for x in re.findall(r"\(total (\S+) kg\)", line))))
+if not inflow or not outflow:
+    sys.exit("FAILED: log.isphDem has no 'Inlets:' or 'Outlets:' lines: constant/openBoundaries was not read")
+
+
+def rate(series):
+    """Mean discharge [m^2/s] from t0 on: the slope of the logged total."""
+    a = np.array([r for r in series if r[0] is not None and r[0] >= t0])
+    return np.polyfit(a[:, 0], a[:, 1], 1)[0] / rho
+
+
+errors = {"inlet": rate(inflow) / q - 1, "outlet": rate(outflow) / q - 1}
+sections, width = (0.2, 0.4, 0.6, 0.8), 0.1
+through = {x: [] for x in sections}
+frames = list(sphdemPost.series(case, "water"))
+for t, f in frames:
+    if t < t0 - 1e-9:
+        continue
+    x, ux, m, flow = f["position"][:, 0], f["U"][:, 0], f["mass"], f["inlet"] == 0
+    for xs in sections:
+        slab = flow & (np.abs(x - xs) < width / 2)
+        through[xs].append((m[slab] * ux[slab]).sum() / (rho * width))
+for xs in sections:
+    errors[f"x = {xs} m"] = np.mean(through[xs]) / q - 1
+gauges = np.atleast_2d(np.loadtxt(case / "postProcessing" / "depth" / "0" / "depth.dat"))
+depth = gauges[gauges[:, 0] >= t0, 1:].mean(axis=0)
+initial = frames[0][1]["mass"].sum() + 40 * rho * dx * dx  # the channel and the buffer's 4 x 10 particles
+balance = (frames[-1][1]["mass"].sum() + outflow[-1][1] - inflow[-1][1] - initial) / initial
+
+print("discharge against U H = %.4f m^2/s (t >= %g s): " % (q, t0) + ", ".join(f"{k} {100 * v:+.2f}%" for k, v in errors.items()))
+print("depth: " + ", ".join(f"{d:.5f}" for d in depth) + f" m (H = {H} m; at most {np.max(np.abs(depth - H)) / dx:.3f} spacings off)")
+print(f"held + out - in - initial = {balance:.2e} of the initial")
+failures = [k for k, v in errors.items() if abs(v) > 0.02]
+if np.max(np.abs(depth - H)) > 0.25 * dx:
+    failures.append("depth")
+if abs(balance) > 1e-5:
+    failures.append("mass balance")
+if failures:
+    sys.exit("FAILED: " + ", ".join(failures))
