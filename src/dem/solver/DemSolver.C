@@ -119,6 +119,20 @@ void DemSolver<Dim>::updateDerived()
         maxDiameter_ = std::max(maxDiameter_, d[i]);
     }
     skin_ = settings_.neighbourSkin * maxDiameter_;
+    fixed_.clear();
+    if (grains_.hasField("fixed"))
+    {
+        const auto& fixed = grains_.template field<label>("fixed");
+        fixed_.assign(fixed.begin(), fixed.end());
+    }
+}
+
+template<int Dim>
+double DemSolver<Dim>::effectiveMass(std::size_t i, std::size_t j) const
+{
+    const auto& m = grains_.template field<scalar>("mass");
+    if (isFixed(i) != isFixed(j)) return isFixed(i) ? m[j] : m[i];
+    return m[i] * m[j] / (m[i] + m[j]);
 }
 
 template<int Dim>
@@ -207,7 +221,6 @@ void DemSolver<Dim>::grainGrainForces(double h)
     const auto& wHalf = grains_.template field<Spin<Dim>>("omega");
     const auto& v = predictedU_;
     const auto& w = predictedOmega_;
-    const auto& m = grains_.template field<scalar>("mass");
     const InteractionProperties& p = grainGrain_;
     GrainPairs<Dim>& P = pairs_;
     #pragma omp parallel for schedule(static) if (parallel())
@@ -234,9 +247,9 @@ void DemSolver<Dim>::grainGrainForces(double h)
         g.slipVelocity = vHalf[i] - vHalf[j] + cross(wHalf[i], Vector<Dim>(radius_[i] * n))
                        + cross(wHalf[j], Vector<Dim>(radius_[j] * n));
         g.relativeSpin = twistFree(Spin<Dim>(w[i] - w[j]), n);
-        g.effectiveMass = m[i] * m[j] / (m[i] + m[j]);
+        g.effectiveMass = effectiveMass(i, j);
         g.effectiveRadius = radius_[i] * radius_[j] / (radius_[i] + radius_[j]);
-        g.rollingInertia = inertia_[i] * inertia_[j] / (inertia_[i] + inertia_[j]);
+        g.rollingInertia = isFixed(i) != isFixed(j) ? inertia_[isFixed(i) ? j : i] : inertia_[i] * inertia_[j] / (inertia_[i] + inertia_[j]);
         const ContactForce<Dim> f = contactForce<L>(g, p, P.spring[c], h);
         P.force[c] = f.force;
         P.torqueFirst[c] = cross(Vector<Dim>(radius_[i] * n), f.tangential) + f.rollingTorque;
@@ -364,6 +377,12 @@ void DemSolver<Dim>::predictVelocities(double h, const GrainLoads<Dim>* loads)
     #pragma omp parallel for schedule(static) if (parallel())
     for (std::size_t i = 0; i < v.size(); ++i)
     {
+        if (isFixed(i))
+        {
+            predictedU_[i].setZero();
+            predictedOmega_[i] = zeroSpin<Dim>();
+            continue;
+        }
         Vector<Dim> f = appliedForce(F[i], m[i], i, loads);
         if (drag) f += loads->dragCoefficient[i] * (loads->fluidVelocity[i] - v[i]);
         predictedU_[i] = v[i] + h / (2 * m[i]) * f;
@@ -383,6 +402,14 @@ void DemSolver<Dim>::kick(double h, GrainLoads<Dim>* loads)
     #pragma omp parallel for schedule(static) if (parallel())
     for (std::size_t i = 0; i < grains_.size(); ++i)
     {
+        if (isFixed(i))
+        {
+            // Held: still, but the water's drag on it counts (the fluid feels the stone).
+            v[i].setZero();
+            w[i] = zeroSpin<Dim>();
+            if (drag) loads->meanDrag[i] += h * loads->dragCoefficient[i] * loads->fluidVelocity[i];
+            continue;
+        }
         const Vector<Dim> f = appliedForce(F[i], m[i], i, loads);
         if (drag)
         {

@@ -7,6 +7,9 @@
 // implicitly (at the new velocity) so that grains much lighter than their drag stay stable.
 // Contact forces and torques are stored as grain fields, and the positions of the last
 // neighbour-list build too, so a restart continues exactly as the uninterrupted run.
+// Grains whose label field `fixed` is 1 (createParticles' `fixed yes;`) are held in place: a
+// rubble mound of stones that give their porosity and drag to the water but do not move, and
+// meet the other grains as contacts of infinite mass (as a wall would).
 
 #include "GrainPairs.H"
 #include "DemSettings.H"
@@ -103,6 +106,9 @@ private:
     void kick(double h, GrainLoads<Dim>* loads);
     bool drift(double h);  // true: the neighbour list needs a rebuild
     void findLostGrains();
+    bool isFixed(std::size_t i) const { return !fixed_.empty() && fixed_[i]; }
+    // m_i m_j / (m_i + m_j), or the moving grain's mass against a fixed one (of either).
+    double effectiveMass(std::size_t i, std::size_t j) const;
     void readContactHistory(const std::filesystem::path& file);
 
     ParticleSet<Dim>& grains_;
@@ -120,6 +126,7 @@ private:
 
     // derived per grain (recomputed after reordering or removal)
     std::vector<double> radius_, inertia_;
+    std::vector<char> fixed_;  // empty: no fixed grains
     std::vector<Vector<Dim>> predictedU_;
     std::vector<Spin<Dim>> predictedOmega_;
     double maxDiameter_ = 0, skin_ = 0;

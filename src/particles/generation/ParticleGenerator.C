@@ -282,11 +282,18 @@ void ParticleGenerator<Dim>::makeGrains(const Dictionary& region, const Shape<Di
         set.template field<scalar>("mass")[first + i] = rho * volume;
         solid += Dim == 2 ? M_PI / 4 * d * d : volume;
     }
+    // Stones held in place (a rubble mound): the DEM keeps them still, the water still sees them.
+    const bool fixed = region.getOrDefault<bool>("fixed", false);
+    if (fixed || set.hasField("fixed"))
+    {
+        auto& held = set.template addField<label>("fixed", 0);
+        for (std::size_t i = 0; i < grains.position.size(); ++i) held[first + i] = fixed ? 1 : 0;
+    }
     s.created = grains.position.size();
     const BoundBox<Dim> b = shape.bounds();
     std::ostringstream os;
     os << (packing == GrainPacking::hexagonal ? "hexagonal" : "random") << " pack, mean d " << meanD << ", solid "
-       << (Dim == 2 ? "area " : "volume ") << solid;
+       << (Dim == 2 ? "area " : "volume ") << solid << (fixed ? ", fixed" : "");
     s.detail = os.str();
     (void)b;
 }
