@@ -6,6 +6,7 @@ function objects' files postProcessing/<name>/<startTime>/<name>.dat.
     for t, data in sphdemPost.series("case", "water"):
         x, p = data["position"], data["p"]
     front = sphdemPost.function_object("case", "waterFront")  # {"Time": ..., "front": ..., "max": ...}
+    mass = sphdemPost.open_boundaries("case")  # {"sea": array of (t, total kg in), "farEnd": ...}
 """
 import re
 from pathlib import Path
@@ -58,6 +59,21 @@ def function_object(case, name):
             rows = [r for r in rows if r[0] < data[0, 0] - 1e-12] + list(data)
     table = np.array(rows)
     return {c: table[:, k] for k, c in enumerate(columns)}
+
+
+def open_boundaries(case, log="log.isphDem"):
+    """The running totals of mass [kg; 2D kg/m] through each inlet and outlet, from the solver's
+    log lines "Inlets: sea 10 particles, 1 kg (total 5.3 kg) ..." and "Outlets: ...": per zone
+    name an array of rows (time of the step, total)."""
+    totals, time = {}, None
+    zone = re.compile(r"(\S+) \d+ particles, \S+ kg \(total (\S+) kg\)")
+    for line in (Path(case) / log).read_text().splitlines():
+        if line.startswith("Time = "):
+            time = float(line.split()[2])
+        elif time is not None and (line.startswith("Inlets:") or line.startswith("Outlets:")):
+            for name, total in zone.findall(line.split(":", 1)[1]):
+                totals.setdefault(name, []).append((time, float(total)))
+    return {name: np.array(rows) for name, rows in totals.items()}
 
 
 def write_csv(path, header, columns, source):

@@ -10,7 +10,6 @@ keeps them), fed by the inlet buffer and leaving over a free overfall into an ou
   - water held plus out minus in equal to the initial water (the buffers included) to the log's
     six digits (bound 1e-5: one particle is 2.5e-4 of it)."""
 import os
-import re
 import sys
 from pathlib import Path
 
@@ -25,21 +24,16 @@ rho, U, H, dx, t0 = 1000.0, 1.5, 0.05, 0.005, 0.75
 q = U * H
 
 # Mass in and out against time, from the log's running totals.
-time, inflow, outflow = None, [], []
-for line in (case / "log.isphDem").read_text().splitlines():
-    if line.startswith("Time = "):
-        time = float(line.split()[2])
-    elif line.startswith("Inlets: upstream"):
-        inflow.append((time, float(re.search(r"\(total (\S+) kg\)", line).group(1))))
-    elif line.startswith("Outlets:"):
-        outflow.append((time, sum(float(x) for x in re.findall(r"\(total (\S+) kg\)", line))))
-if not inflow or not outflow:
+totals = sphdemPost.open_boundaries(case)
+if "upstream" not in totals or "belowBrink" not in totals:
     sys.exit("FAILED: log.isphDem has no 'Inlets:' or 'Outlets:' lines: constant/openBoundaries was not read")
+inflow = totals["upstream"]
+outflow = np.column_stack([totals["belowBrink"][:, 0], totals["belowBrink"][:, 1] + totals["farAway"][:, 1]])
 
 
 def rate(series):
     """Mean discharge [m^2/s] from t0 on: the slope of the logged total."""
-    a = np.array([r for r in series if r[0] is not None and r[0] >= t0])
+    a = series[series[:, 0] >= t0]
     return np.polyfit(a[:, 0], a[:, 1], 1)[0] / rho
 
 

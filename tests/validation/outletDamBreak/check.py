@@ -7,7 +7,6 @@ takes the water out between steps, so what the last step moved in is still there
 have left (more than 5%: the surge reaches the outlet at about 0.15 s); and the run must reach
 its end time (the solver copes with its set shrinking between steps)."""
 import os
-import re
 import sys
 from pathlib import Path
 
@@ -18,10 +17,10 @@ import sphdemPost  # noqa: E402
 case = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 frames = list(sphdemPost.series(case, "water"))
 initial, (t_end, last) = frames[0][1]["mass"].sum(), frames[-1]
-totals = re.findall(r"^Outlets: farEnd \d+ particles, \S+ kg \(total (\S+) kg\)", (case / "log.isphDem").read_text(), re.M)
-if not totals:
+totals = sphdemPost.open_boundaries(case)
+if "farEnd" not in totals:
     sys.exit("FAILED: log.isphDem has no 'Outlets:' line: the solver did not read constant/openBoundaries")
-out = float(totals[-1])
+out = totals["farEnd"][-1, 1]
 balance = (last["mass"].sum() + out - initial) / initial
 dx = 0.0028575
 inside = max(int((f["position"][:, 0] > 0.35 + dx).sum()) for _, f in frames)

@@ -11,30 +11,28 @@ steady part, t = 2-4 s (the start's surge over the crest has passed by 1.5 s):
     a weir passes (1.0); measured broad-crested weirs reach 0.85-0.98 by their nose's shape
     (Bos 1976, Discharge Measurement Structures); a level inlet that fed short or a crest that
     leaked would leave that band. Measured 0.92 at this resolution (10 spacings of head)."""
-import re
+import os
 import sys
 from pathlib import Path
 
 import numpy as np
 
+project = Path(os.environ["SPHDEM_PROJECT_DIR"]) if "SPHDEM_PROJECT_DIR" in os.environ else Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(project / "utilities" / "postProcessing"))
+import sphdemPost  # noqa: E402
+
 case = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 rho, g, H, P, dx, t0 = 1000.0, 9.81, 0.2, 0.1, 0.01, 2.0
 
-time, inflow, outflow = None, [], []
-for line in (case / "log.isphDem").read_text().splitlines():
-    if line.startswith("Time = "):
-        time = float(line.split()[2])
-    elif line.startswith("Inlets: sea"):
-        inflow.append((time, float(re.search(r"\(total (\S+) kg\)", line).group(1))))
-    elif line.startswith("Outlets:"):
-        outflow.append((time, float(re.search(r"\(total (\S+) kg\)", line).group(1))))
-if not inflow or not outflow:
+totals = sphdemPost.open_boundaries(case)
+if "sea" not in totals or "fallen" not in totals:
     sys.exit("FAILED: log.isphDem has no 'Inlets:' or 'Outlets:' lines: constant/openBoundaries was not read")
+inflow, outflow = totals["sea"], totals["fallen"]
 
 
 def rate(series):
     """Mean discharge [m^2/s] from t0 on: the slope of the logged total."""
-    a = np.array([r for r in series if r[0] is not None and r[0] >= t0])
+    a = series[series[:, 0] >= t0]
     return np.polyfit(a[:, 0], a[:, 1], 1)[0] / rho
 
 
