@@ -161,6 +161,56 @@ TEST(FunctionObjects, FrontIgnoresStrays)
     EXPECT_NEAR(rows[0][2], 0.2, 1e-12);
 }
 
+// 100 grains of 1 g at x = 0.5, 1.5, ... 99.5 mm and one of 5 g far ahead at 0.5 m: with
+// massFraction 0.06 the front is where 6% of the 105 g (6.3 g) lies beyond, the grain at 98.5 mm
+// (5 g + 1 g beyond it is 6 g < 6.3 g; with the one before, 7 g); in the box x < 20 mm, along
+// (0 1), the highest grain there (the grains rise 1 mm each: x = 19.5 mm at y = 19.5 mm).
+TEST(FunctionObjects, FrontByMassFractionAndInABox)
+{
+    const auto dir = scratchDirectory("frontMass");
+    ParticleSet<2> grains("beads", ParticleKind::grain);
+    auto& m = grains.addField<scalar>("mass");
+    grains.addField<scalar>("d", 1e-3);
+    grains.append(101);
+    for (std::size_t k = 0; k < 100; ++k) grains.position()[k] = Vector2((double(k) + 0.5) * 1e-3, (double(k) + 0.5) * 1e-3), m[k] = 1e-3;
+    grains.position()[100] = Vector2(0.5, 0), m[100] = 5e-3;
+    PhaseTimers timers;
+    auto list = functions("deposit { type front; set grains; direction (1 0); massFraction 0.06; }\n"
+                          "top { type front; set grains; direction (0 1); box { min (-1 -1); max (0.02 1); } }", dir, timers);
+    RunState<2> s = stateOf(nullptr, {}, &grains);
+    list.execute(s);
+    const auto deposit = readDat(dir / "postProcessing" / "deposit" / "0" / "deposit.dat");
+    const auto top = readDat(dir / "postProcessing" / "top" / "0" / "top.dat");
+    ASSERT_EQ(deposit.size(), 1u);
+    EXPECT_NEAR(deposit[0][1], 98.5e-3, 1e-12);
+    EXPECT_NEAR(deposit[0][2], 0.5, 1e-12);
+    EXPECT_NEAR(top[0][2], 19.5e-3, 1e-12);
+}
+
+// Gauges on a uniform line (start and end included) read the depth as listed ones do.
+TEST(FunctionObjects, UniformGaugeLine)
+{
+    const auto dir = scratchDirectory("waterLevelLine");
+    ParticleSet<2> w = water();
+    const ParticleSet<2> floor = floorWall();
+    PhaseTimers timers;
+    auto list = functions("line { type waterLevel; uniform { start (0.0125 0); end (0.0875 0); nPoints 4; } }", dir, timers);
+    RunState<2> s = stateOf(&w, {&floor});
+    list.start(s);
+    list.execute(s);
+    const std::string header = [&] {
+        std::ifstream in(dir / "postProcessing" / "line" / "0" / "line.dat");
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    }();
+    EXPECT_NE(header.find("Gauge 3 (0.0875"), std::string::npos) << header;
+    const auto rows = readDat(dir / "postProcessing" / "line" / "0" / "line.dat");
+    ASSERT_EQ(rows.size(), 1u);
+    ASSERT_EQ(rows[0].size(), 5u);
+    for (std::size_t k = 1; k < 5; ++k) EXPECT_NEAR(rows[0][k], H, 0.05 * dx) << "gauge " << k - 1;
+}
+
 // Two grains, by hand (to the 9 significant digits the file holds): count 2, mean velocity (1, 0.5), max speed sqrt(5), kinetic energy
 // 1/2 (1e-3 * 5 + 3e-3 * 0) = 2.5e-3 J, centre of mass (0.75, 0.25) (masses 1 : 3).
 TEST(FunctionObjects, GrainStatisticsByHand)

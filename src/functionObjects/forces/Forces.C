@@ -11,18 +11,10 @@ namespace sphdem
 
 template<int Dim>
 Forces<Dim>::Forces(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context)
-    : FunctionObject<Dim>(name, dict, context)
+    : FunctionObject<Dim>(name, dict, context), box_(dict)
 {
     sets_ = dict.getOrDefault<std::vector<std::string>>("sets", {});
     demWalls_ = dict.getOrDefault<std::vector<std::string>>("demWalls", {});
-    if (const Dictionary* box = dict.findDict("box"))
-    {
-        box_ = true;
-        lower_ = box->get<Vector<Dim>>("min");
-        upper_ = box->get<Vector<Dim>>("max");
-        if (((upper_ - lower_).array() <= 0).any())
-            throw FatalError(box->file(), box->line(), dict.where("box") + ": expected max above min in every direction");
-    }
 }
 
 template<int Dim>
@@ -39,7 +31,7 @@ void Forces<Dim>::start(const RunState<Dim>& s)
     {
         const bool wanted = sets_.empty() || std::find(sets_.begin(), sets_.end(), w->name()) != sets_.end();
         for (const auto& x : w->position())
-            selected_.push_back(wanted && (!box_ || (((x - lower_).array() >= 0).all() && ((upper_ - x).array() >= 0).all())));
+            selected_.push_back(wanted && box_.contains(x));
     }
     if (!demWalls_.empty() && !s.grainsOnWall)
         throw FatalError(this->dict().find("demWalls")->file, this->dict().find("demWalls")->line,
@@ -64,7 +56,7 @@ std::vector<std::string> Forces<Dim>::describe(const RunState<Dim>&) const
     std::ostringstream os;
     os << "on " << std::count(selected_.begin(), selected_.end(), 1) << " wall particles of "
        << (sets_.empty() ? std::string("every wall set") : listNames(sets_));
-    if (box_) os << " inside the box (" << lower_.transpose() << ") (" << upper_.transpose() << ")";
+    os << box_.describe();
     if (!demWalls_.empty()) os << "; grains on DEM walls " << listNames(demWalls_);
     return {os.str(), Dim == 2 ? "[N/m] (per unit depth)" : "[N]"};
 }

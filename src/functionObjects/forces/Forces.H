@@ -16,6 +16,7 @@
 // out of one by `box`.
 
 #include "FunctionObject.H"
+#include "sampling/SelectionBox.H"
 
 namespace sphdem
 {
@@ -35,8 +36,7 @@ protected:
 
 private:
     std::vector<std::string> sets_, demWalls_;
-    bool box_ = false;
-    Vector<Dim> lower_, upper_;
+    SelectionBox<Dim> box_;
     std::vector<char> selected_;  // per particle of the joined walls
 };
 

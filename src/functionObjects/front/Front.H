@@ -7,8 +7,13 @@
 // water spacings, or two of the largest grain diameters) holding at least minCount (default 3)
 // particles, so that a lone drop or a bouncing grain ahead of the front is not taken for it;
 // and max, the farthest particle itself. Both are coordinates along the (normalised) direction.
+// Optional:
+//     massFraction 0.005;   // front: where less than this fraction of the mass lies beyond
+//                           // (the particle at that quantile; a deposit's runout), not bins
+//     box { min (..); max (..); }  // only the particles inside (a column's top at its wall)
 
 #include "FunctionObject.H"
+#include "sampling/SelectionBox.H"
 
 namespace sphdem
 {
@@ -29,6 +34,8 @@ private:
     Vector<Dim> direction_;
     double binWidth_ = 0;
     label minCount_ = 3;
+    double massFraction_ = 0;  // 0: bins
+    SelectionBox<Dim> box_;
 };
 
 }  // namespace sphdem
