@@ -1,7 +1,7 @@
 # Every tutorial runs (a copy of it, in a scratch folder) as OpenFOAM's Alltest does; a tutorial
 # may add checks in tests/tutorials/check_<name>.py, run on its results with Debian's python3.
 # Tutorials whose Allrun has a -quick flavour (coarser, same physics and outputs) run that here.
-set(quickTutorials porousDamBreak gateCollapse gateCollapse3D)
+set(quickTutorials porousDamBreak gateCollapse gateCollapse3D breakwaterScour)
 file(GLOB tutorialRuns RELATIVE ${PROJECT_SOURCE_DIR}/tutorials ${PROJECT_SOURCE_DIR}/tutorials/*/Allrun)
 foreach(run ${tutorialRuns})
     get_filename_component(name ${run} DIRECTORY)

@@ -63,16 +63,18 @@ def function_object(case, name):
 
 def open_boundaries(case, log="log.isphDem"):
     """The running totals of mass [kg; 2D kg/m] through each inlet and outlet, from the solver's
-    log lines "Inlets: sea 10 particles, 1 kg (total 5.3 kg) ..." and "Outlets: ...": per zone
-    name an array of rows (time of the step, total)."""
+    log lines "Inlets: sea 10 particles, 1 kg (total 5.3 kg) at 0.25 m/s" and "Outlets: ...": per
+    zone name an array of rows (time of the step, total, the buffer's velocity [m/s]: nan for an
+    outlet). The total grows by a whole buffer layer at a time; velocity x depth is the inflow's
+    discharge without that graininess."""
     totals, time = {}, None
-    zone = re.compile(r"(\S+) \d+ particles, \S+ kg \(total (\S+) kg\)")
+    zone = re.compile(r"(\S+) \d+ particles, \S+ kg \(total (\S+) kg\)(?: at (\S+) m/s)?")
     for line in (Path(case) / log).read_text().splitlines():
         if line.startswith("Time = "):
             time = float(line.split()[2])
         elif time is not None and (line.startswith("Inlets:") or line.startswith("Outlets:")):
-            for name, total in zone.findall(line.split(":", 1)[1]):
-                totals.setdefault(name, []).append((time, float(total)))
+            for name, total, velocity in zone.findall(line.split(":", 1)[1]):
+                totals.setdefault(name, []).append((time, float(total), float(velocity) if velocity else np.nan))
     return {name: np.array(rows) for name, rows in totals.items()}
 
 
