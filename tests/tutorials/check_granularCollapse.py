@@ -1,7 +1,7 @@
 """granularCollapse: what the DEM must get right whatever the grains' shape (see the tutorial's
 README for the measured deviations from Lube et al. 2005):
 - the a = 0.5 column keeps its top: H_inf = H0 within 2% (the collapse only cuts a wedge off the
-  front; the law says so up to a = 1.15, but here the a = 0.93 column already loses 12%, as the
+  front; the law says so up to a = 1.15, but here the a = 0.93 column already loses 10%, as the
   README reports, so the check holds to a < 0.7);
 - the runout grows with the aspect ratio;
 - each runout lies within 70% of the law of its regime (frictionless or stuck grains are off by

@@ -1,7 +1,7 @@
 """porousDamBreak (the test suite runs Allrun -quick, 10 mm particles): the free surface against Liu
 et al. (1999) at every measured time for both closures, from the tutorial's
 postProcessing/porousDamBreak/rms.csv. Bound: mean RMS over t > 0 below 0.015 m (6% of the 0.24 m
-reservoir) and no single time above 0.025 m. Measured 0.0094 m (van Gent) at 10 mm; a solver that
+reservoir) and no single time above 0.025 m. Measured 0.0088 m (van Gent) at 10 mm; a solver that
 loses the water that enters the dam (each particle carrying eps rho V0 wherever it is, as before
 this bound) measured 0.023 m, so the bound catches mass loss in the porous zone."""
 import sys

@@ -7,7 +7,8 @@ Popinet, J. Fluid Mech. 686, 2011, eq. 3.1; between a = 1.8 and 2.8 the two runo
 and the nearer is compared.) a = H0/L0 is measured on the settled column at the gate release.
 The front is where the deposit ends: the x beyond which less than 0.5% of the grain mass lies
 (single grains rolling out ahead do not count); the height is the top of the column at the back
-wall (the highest grain within 3 diameters of it).
+wall (the highest grain within 3 of the largest diameters of it, plus half that diameter). Both
+come from the function objects of system/controlDict (deposit, columnTop).
 Writes postProcessing/granularCollapse/{deposits.csv,front_a*.csv} and granularCollapse.png."""
 import os
 import sys
@@ -39,23 +40,14 @@ def height_law(a):
     return (a, "a") if a < 1.15 else (a ** 0.4, "a^(2/5)")
 
 
-def deposit(data):
-    x, m, d = data["position"], data["mass"], data["d"]
-    order = np.argsort(x[:, 0])
-    cumulative = np.cumsum(m[order]) / m.sum()
-    front = x[order[np.searchsorted(cumulative, 0.995)], 0]
-    back = x[:, 0] < 3 * d.max()
-    return front, x[back, 1].max() + 0.5 * d.max()
+d_max = 0.0035  # [m] the largest diameter of system/createParticlesDict's distribution
 
 
 rows = []
 fig, (axL, axH, axF) = plt.subplots(1, 3, figsize=(15, 4.5))
 for case in sorted(here.glob("a*/"), key=lambda p: float(p.name[1:])):
-    times, fronts, heights = [], [], []
-    for t, data in sphdemPost.series(case, "grains"):
-        f, h = deposit(data)
-        times.append(t), fronts.append(f), heights.append(h)
-    times, fronts, heights = map(np.array, (times, fronts, heights))
+    deposit, top = sphdemPost.function_object(case, "deposit"), sphdemPost.function_object(case, "columnTop")
+    times, fronts, heights = deposit["Time"], deposit["front"], top["max"] + 0.5 * d_max
     L0 = float((case / "gatePosition").read_text())
     at_release = np.argmin(abs(times - release))
     H0 = heights[at_release]

@@ -1,8 +1,8 @@
 """Porous dam break (Liu et al. 1999): the free surface of each run (this case and the folders
 named after a closure, e.g. Ergun/) against the measured one at every measured time. The
-surface at a measured x is the top of the water there: the highest particle within 1.5 spacings
-of x, plus half a spacing (inside the dam the particles fill the pores and the rock alike, so this
-is the phreatic surface). Writes postProcessing/porousDamBreak/{rms.csv,profiles_<closure>.csv}
+surface comes from the waterLevel gauges of system/controlDict (every 5 mm along the tank, from
+the floor), linearly interpolated to the measured x; inside the dam the pore water fills the
+gauges' kernel, so there they read the phreatic surface. Writes postProcessing/porousDamBreak/{rms.csv,profiles_<closure>.csv}
 and porousDamBreak.png (a panel per time), and prints the RMS error in metres per time."""
 import os
 import re
@@ -20,7 +20,6 @@ import sphdemPost
 here = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).resolve().parent
 data = np.loadtxt(here / "data" / "liu1999_porousDamBreak_h0.24.csv", delimiter=",", comments="#", skiprows=4)  # 3 comment lines, 1 header
 times = sorted(set(np.round(data[:, 0], 2)))
-dx = float(re.search(r"^spacing\s+([0-9.eE+-]+);", (here / "system" / "createParticlesDict").read_text(), re.M).group(1))
 
 
 def closure_of(case):
@@ -28,28 +27,29 @@ def closure_of(case):
     return re.search(r"^resistanceModel\s+(\w+);", text, re.M).group(1)
 
 
-def surface(water, xs):
-    x, y = water["position"][:, 0], water["position"][:, 1]
-    eta = np.zeros(len(xs))
-    for k, xm in enumerate(xs):
-        near = np.abs(x - xm) < 1.5 * dx
-        eta[k] = y[near].max() + dx / 2 if near.any() else 0.0
-    return eta
+gauge_x = np.linspace(0.0025, 0.8895, 178)  # the waterLevel gauges of system/controlDict
+
+
+def surfaces(case):
+    """The free surface the gauges read at each write time: {t: height at gauge_x} (a dry gauge: 0)."""
+    fo = sphdemPost.function_object(case, "surface")
+    heights = np.nan_to_num(np.column_stack([fo[f"height({k})"] for k in range(len(gauge_x))]))
+    return dict(zip(fo["Time"], heights))
 
 
 runs = [here] + sorted(p.parent.parent for p in here.glob("*/constant/porosityProperties"))
 results = {}
 for case in runs:
     name = closure_of(case)
-    snapshots = dict(sphdemPost.series(case, "water"))
+    snapshots = surfaces(case)
     rms, rows = [], []
     for t in times:
         tm = min(snapshots, key=lambda s: abs(s - t))
         measured = data[np.abs(data[:, 0] - t) < 1e-6]
-        if abs(tm - t) > 1e-3:  # not written (the start time of a copy without its VTK/)
+        if abs(tm - t) > 1e-3:  # not measured (the start time: no step taken yet)
             rms.append(np.nan)
             continue
-        eta = surface(snapshots[tm], measured[:, 1])
+        eta = np.interp(measured[:, 1], gauge_x, snapshots[tm])
         rms.append(np.sqrt(np.mean((eta - measured[:, 2]) ** 2)))
         rows += [(t, xm, em, e) for xm, em, e in zip(measured[:, 1], measured[:, 2], eta)]
     results[name] = (case, snapshots, np.array(rms))
@@ -76,8 +76,7 @@ for ax, t in zip(axes.flat, times):
         tm = min(snapshots, key=lambda s: abs(s - t))
         if abs(tm - t) > 1e-3:
             continue
-        xs = np.linspace(0.0025, 0.8895, 178)
-        ax.plot(xs, surface(snapshots[tm], xs), "-", lw=1.2, label=f"sphdem, {n}")
+        ax.plot(gauge_x, snapshots[tm], "-", lw=1.2, label=f"sphdem, {n}")
     ax.plot(measured[:, 1], measured[:, 2], "ko", ms=3, label="Liu et al. 1999")
     ax.set_title(f"t = {t:.1f} s", fontsize=9)
     ax.set_xlim(0, 0.892), ax.set_ylim(0, 0.3)
