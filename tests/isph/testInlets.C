@@ -58,6 +58,7 @@ double bufferMass(const ParticleSet<2>& water)
 }
 
 const std::string velocityInlet = "in { type velocity; buffer { min (-0.04 0); max (0 0.3); } direction (1 0); velocity 0.5; level 0.1; }";
+// (R + dx = 0.036 m: the 0.04 m deep buffers are 4 layers; 0.02 m is too shallow.)
 }  // namespace
 
 // The buffer x in [-0.04, 0], filled below the level 0.1: 4 layers of 10 particles on the lattice
@@ -148,11 +149,17 @@ TEST(Inlets, LevelInletMovesWithTheWaterBesideIt)
     u[0] = Vector2(0.3, 0.1), u[1] = Vector2(0.5, 0), u[2] = Vector2(5, 0);
     inlets.feed(water);
     for (std::size_t a = 0; a < water.size(); ++a)
-        if (inlets.imposed().imposed[a]) ASSERT_NEAR(inlets.imposed().velocity[a].x(), 0.4, 1e-12);
+        if (inlets.imposed().imposed[a])
+        {
+            ASSERT_NEAR(inlets.imposed().velocity[a].x(), 0.4, 1e-12);
+        }
     u[0] = u[1] = Vector2(-0.2, 0);
     inlets.feed(water);
     for (std::size_t a = 0; a < water.size(); ++a)
-        if (inlets.imposed().imposed[a]) ASSERT_EQ(inlets.imposed().velocity[a].x(), 0);
+        if (inlets.imposed().imposed[a])
+        {
+            ASSERT_EQ(inlets.imposed().velocity[a].x(), 0);
+        }
 }
 
 TEST(Inlets, BadEntriesAreRefused)
@@ -167,7 +174,9 @@ TEST(Inlets, BadEntriesAreRefused)
     const std::string diagonal = error("inletBad3", "in { type level; buffer { min (-0.04 0); max (0 1); } direction (1 1); level 0.1; }");
     EXPECT_NE(diagonal.find("axis direction"), std::string::npos) << diagonal;
     const std::string shallow = error("inletBad4", "in { type level; buffer { min (-0.02 0); max (0 1); } direction (1 0); level 0.1; }");
-    EXPECT_NE(shallow.find("kernel support"), std::string::npos) << shallow;
+    EXPECT_NE(shallow.find("kernel support plus a spacing"), std::string::npos) << shallow;
+    const std::string high = error("inletBad7", "in { type level; buffer { min (-0.04 0); max (0 0.2); } direction (1 0); level 0.3; }");
+    EXPECT_NE(high.find("no higher than the buffer's top"), std::string::npos) << high;
     const std::string still = error("inletBad5", "in { type velocity; buffer { min (-0.04 0); max (0 1); } direction (1 0); velocity 0; }");
     EXPECT_NE(still.find("a speed > 0"), std::string::npos) << still;
     const std::string dry = error("inletBad6", "in { type level; buffer { min (-0.04 0.2); max (0 1); } direction (1 0); level 0.1; }");

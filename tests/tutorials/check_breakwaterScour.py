@@ -35,19 +35,22 @@ if t_end < 0.5 - 1e-9:
 if len(last["id"]) != len(first["id"]):
     failures.append(f"stones lost: {len(first['id'])} -> {len(last['id'])}")
 start = {int(i): x for i, x in zip(first["id"], first["position"])}
-held = [int(i) for i, f in zip(last["id"], last["fixed"]) if f == 1]
-moved = max(np.linalg.norm(x - start[int(i)]) for i, x, f in zip(last["id"], last["position"], last["fixed"]) if f == 1)
+fixed = last["fixed"] if "fixed" in last else np.zeros(len(last["id"]))
+held = [int(i) for i, f in zip(last["id"], fixed) if f == 1]
+moved = max((np.linalg.norm(x - start[int(i)]) for i, x, f in zip(last["id"], last["position"], fixed) if f == 1), default=0.0)
+if not held:
+    failures.append("no fixed stones: the mound is not held")
 levels = sphdemPost.function_object(case, "levels")
 window = (levels["Time"] >= 0.1) & (levels["Time"] <= 0.5)
 sea_off = np.max(np.abs(levels["height(0)"][window] - 0.37))
-feeding = sphdemPost.open_boundaries(case)["sea"][-1, 2]  # the buffer's velocity [m/s]
+feeding = np.max(sphdemPost.open_boundaries(case)["sea"][:, 2])  # the buffer's fastest velocity [m/s]
 force = sphdemPost.function_object(case, "caissonForce")
 window = (force["Time"] >= 0.1) & (force["Time"] <= 0.5)
 fx = np.mean(force["pressure_x"][window] + force["viscous_x"][window])
 rho, g, sea, harbour, crown, base = 1000.0, 9.81, 0.37, 0.13, 0.32, 0.072  # tutorials/breakwaterScour
 push = 0.5 * rho * g * ((sea - base) ** 2 - (sea - crown) ** 2 - (harbour - base) ** 2)
 print(f"breakwaterScour: t = {t_end:g} s, {len(last['id'])} stones ({len(held)} fixed, moved at most {moved:.1e} m); "
-      f"sea gauge within {sea_off * 1000:.1f} mm of 0.37 m, the inlet's buffer at {feeding:.3f} m/s; caisson Fx {fx:.1f} N/m ({100 * (fx / push - 1):+.1f}% of {push:.0f})")
+      f"sea gauge within {sea_off * 1000:.1f} mm of 0.37 m, the inlet's buffer up to {feeding:.3f} m/s; caisson Fx {fx:.1f} N/m ({100 * (fx / push - 1):+.1f}% of {push:.0f})")
 if moved > 0:
     failures.append("fixed stones moved")
 if sea_off > 0.015:

@@ -66,7 +66,8 @@ def open_boundaries(case, log="log.isphDem"):
     log lines "Inlets: sea 10 particles, 1 kg (total 5.3 kg) at 0.25 m/s" and "Outlets: ...": per
     zone name an array of rows (time of the step, total, the buffer's velocity [m/s]: nan for an
     outlet). The total grows by a whole buffer layer at a time; velocity x depth is the inflow's
-    discharge without that graininess."""
+    discharge without that graininess. The open boundaries act at the start of a step, so a row
+    stamped t (the step's end) holds what they did to the water of the step before."""
     totals, time = {}, None
     zone = re.compile(r"(\S+) \d+ particles, \S+ kg \(total (\S+) kg\)(?: at (\S+) m/s)?")
     for line in (Path(case) / log).read_text().splitlines():

@@ -128,9 +128,8 @@ void DemSolver<Dim>::updateDerived()
 }
 
 template<int Dim>
-double DemSolver<Dim>::effectiveMass(std::size_t i, std::size_t j) const
+double DemSolver<Dim>::effectiveMass(const std::vector<scalar>& m, std::size_t i, std::size_t j) const
 {
-    const auto& m = grains_.template field<scalar>("mass");
     if (isFixed(i) != isFixed(j)) return isFixed(i) ? m[j] : m[i];
     return m[i] * m[j] / (m[i] + m[j]);
 }
@@ -221,6 +220,7 @@ void DemSolver<Dim>::grainGrainForces(double h)
     const auto& wHalf = grains_.template field<Spin<Dim>>("omega");
     const auto& v = predictedU_;
     const auto& w = predictedOmega_;
+    const auto& m = grains_.template field<scalar>("mass");
     const InteractionProperties& p = grainGrain_;
     GrainPairs<Dim>& P = pairs_;
     #pragma omp parallel for schedule(static) if (parallel())
@@ -247,7 +247,7 @@ void DemSolver<Dim>::grainGrainForces(double h)
         g.slipVelocity = vHalf[i] - vHalf[j] + cross(wHalf[i], Vector<Dim>(radius_[i] * n))
                        + cross(wHalf[j], Vector<Dim>(radius_[j] * n));
         g.relativeSpin = twistFree(Spin<Dim>(w[i] - w[j]), n);
-        g.effectiveMass = effectiveMass(i, j);
+        g.effectiveMass = effectiveMass(m, i, j);
         g.effectiveRadius = radius_[i] * radius_[j] / (radius_[i] + radius_[j]);
         g.rollingInertia = isFixed(i) != isFixed(j) ? inertia_[isFixed(i) ? j : i] : inertia_[i] * inertia_[j] / (inertia_[i] + inertia_[j]);
         const ContactForce<Dim> f = contactForce<L>(g, p, P.spring[c], h);
@@ -330,7 +330,8 @@ void DemSolver<Dim>::grainWallForces(double h)
         F[i] += f.force;
         T[i] += cross(arm, f.tangential) + f.rollingTorque;
         if (c.overlap > 0) ++count[i];
-        if (!wallLoadSum_.empty()) wallLoadSum_[std::size_t(wall)] -= Dim == 2 ? Vector<Dim>(f.force / (2 * radius_[i])) : f.force;
+        // (a held stone's push is taken by what holds it, not by the wall)
+        if (!wallLoadSum_.empty() && !isFixed(i)) wallLoadSum_[std::size_t(wall)] -= Dim == 2 ? Vector<Dim>(f.force / (2 * radius_[i])) : f.force;
     }
     if (!wallLoadSum_.empty()) ++wallLoadSteps_;
     wallHistory_.store(wallKeys_, springs);

@@ -108,7 +108,7 @@ private:
     void findLostGrains();
     bool isFixed(std::size_t i) const { return !fixed_.empty() && fixed_[i]; }
     // m_i m_j / (m_i + m_j), or the moving grain's mass against a fixed one (of either).
-    double effectiveMass(std::size_t i, std::size_t j) const;
+    double effectiveMass(const std::vector<scalar>& m, std::size_t i, std::size_t j) const;
     void readContactHistory(const std::filesystem::path& file);
 
     ParticleSet<Dim>& grains_;

@@ -47,23 +47,26 @@ Inlets<Dim> Inlets<Dim>::read(const fs::path& caseDir, double dx, double R, doub
         if (nonZero != 1) d.reader("direction").fail(std::string("expected an axis direction such as ") + (Dim == 2 ? "(1 0) or (0 -1)" : "(1 0 0) or (0 -1 0)"));
         z.plane = z.sign > 0 ? z.upper[z.axis] : z.lower[z.axis];
         z.depth = z.upper[z.axis] - z.lower[z.axis];
-        // The water beside the plane must see buffer water over its whole support.
-        if (z.depth < R)
+        // The water beside the plane must see buffer water over its whole support, and not the
+        // rearmost layer, which has nothing behind it (it counts as free surface, p = 0) and
+        // moves up to a spacing towards the plane before the next one enters.
+        if (z.depth < R + dx - 1e-9 * dx)
             throw FatalError(box->file(), box->line(), where + ".buffer: the buffer is " + std::to_string(z.depth)
-                             + " m deep along the direction; expected at least the kernel support, " + std::to_string(R) + " m");
-        if (z.type == Type::level) z.level = d.get<double>("level");
-        else
+                             + " m deep along the direction; expected at least the kernel support plus a spacing, "
+                             + std::to_string(R + dx) + " m");
+        double top = -std::numeric_limits<double>::max();  // the box's highest corner
+        for (int corner = 0; corner < (1 << Dim); ++corner)
         {
-            z.speed = d.getChecked<double>("velocity", [](double v) { return v > 0; }, "a speed > 0 [m/s]");
-            double top = -std::numeric_limits<double>::max();
-            for (int corner = 0; corner < (1 << Dim); ++corner)
-            {
-                Vector<Dim> x;
-                for (int k = 0; k < Dim; ++k) x[k] = (corner >> k) & 1 ? z.upper[k] : z.lower[k];
-                top = std::max(top, inlets.height(x));
-            }
-            z.level = d.getOrDefault<double>("level", top);
+            Vector<Dim> x;
+            for (int k = 0; k < Dim; ++k) x[k] = (corner >> k) & 1 ? z.upper[k] : z.lower[k];
+            top = std::max(top, inlets.height(x));
         }
+        if (z.type == Type::velocity) z.speed = d.getChecked<double>("velocity", [](double v) { return v > 0; }, "a speed > 0 [m/s]");
+        // Filled only inside the box: a level above it would hold a pressure with no water for it.
+        const auto withinBox = [top](double level) { return level <= top + 1e-12; };
+        const std::string expected = "a level no higher than the buffer's top, " + std::to_string(top) + " m";
+        z.level = z.type == Type::level ? d.getChecked<double>("level", withinBox, expected)
+                                        : d.getCheckedOrDefault<double>("level", top, withinBox, expected);
         // One layer's lattice: cell centres of the box's cross-section at spacing dx.
         std::array<long, Dim> n{};
         long points = 1;
@@ -178,29 +181,37 @@ void Inlets<Dim>::feed(ParticleSet<Dim>& water)
     // Buffer water past its plane joins the flow; the flow's water inside a buffer leaves (at the
     // first feed: the water the case was made with there, which the buffer replaces).
     std::vector<char> keep(water.size(), 1);
-    std::size_t removed = 0;
+    std::size_t removed = 0, replacedCount = 0;
     double replaced = 0;
+    // A buffer that exists (a restart's) takes water back; one still to be filled replaces it.
+    std::vector<char> buffered(zones_.size(), filled_ ? 1 : 0);
+    for (std::size_t a = 0; a < water.size() && !filled_; ++a)
+        if (tag[a] > 0 && std::size_t(tag[a]) <= zones_.size()) buffered[std::size_t(tag[a] - 1)] = 1;
     for (std::size_t a = 0; a < water.size(); ++a)
     {
         const Vector<Dim>& x = water.position()[a];
         if (tag[a] > 0)
         {
+            if (std::size_t(tag[a]) > zones_.size())
+                throw FatalError("water particle id " + std::to_string(water.id()[a]) + " belongs to inlet buffer "
+                                 + std::to_string(tag[a]) + " (field 'inlet'), but constant/openBoundaries has "
+                                 + std::to_string(zones_.size()) + " inlet(s): restart with the inlets the run was made with");
             Zone& z = zones_[std::size_t(tag[a] - 1)];
             if (behindPlane(z, x) >= 0) tag[a] = 0, ++z.enteredLast, z.massLast += m[a];
             continue;
         }
-        for (Zone& z : zones_)
-            if (inBuffer(z, x))
+        for (std::size_t k = 0; k < zones_.size(); ++k)
+            if (inBuffer(zones_[k], x))
             {
                 keep[a] = 0, ++removed;
-                if (filled_) ++z.returnedLast, z.massReturnedLast += m[a];
-                else replaced += m[a];
+                if (buffered[k]) ++zones_[k].returnedLast, zones_[k].massReturnedLast += m[a];
+                else ++replacedCount, replaced += m[a];
                 break;
             }
     }
     if (removed) water.keep(keep);
-    if (!filled_ && removed)
-        std::cout << "Inlets: " << removed << " water particles (" << replaced << " kg) inside the buffers replaced by their lattices\n";
+    if (replacedCount)
+        std::cout << "Inlets: " << replacedCount << " water particles (" << replaced << " kg) inside the buffers replaced by their lattices\n";
 
     // New layers behind the rearmost one while they fit in the buffer (all of them in an empty one).
     for (std::size_t k = 0; k < zones_.size(); ++k)

@@ -260,7 +260,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         long rows = 0;
         for (std::size_t i = 0; i < nf; ++i)
             if (surface[i] == 0 && !isImposed(i)) row_[i] = rows++;
-        nSurface_ = nf - std::size_t(rows);
+        nSurface_ = std::size_t(std::count_if(surface.begin(), surface.end(), [](scalar f) { return f > 0; }));
         rhs_.setZero(rows);
         pressure_.resize(rows);
         const double alpha = settings_.densityRelaxation;

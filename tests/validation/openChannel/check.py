@@ -2,13 +2,14 @@
 Froude 2.1, so the inflow sets both depth and velocity and the flat, nearly frictionless channel
 keeps them), fed by the inlet buffer and leaving over a free overfall into an outlet. From 0.75 s
 (the flow has crossed the channel) to the end:
-  - the discharge the inlet logs, the outlet's, and the water's through four sections
-    (q = sum m u_x / (rho w) over a slab w = 0.1 m wide, averaged over the write times) within 2%
-    of U H (the issue's bound; measured within 0.5%);
+  - the discharge the outlet logs and the water's through four sections (q = sum m u_x / (rho w)
+    over a slab w = 0.1 m wide, averaged over the write times) within 2% of U H (the issue's bound;
+    measured within 0.5%); the inlet's logged discharge too, which is bookkeeping (the buffer
+    releases its layers at U whatever the flow does; only returned water would change it);
   - the depth the waterLevel gauges read, averaged, within 0.25 spacing of H (the surface is
     located to about 0.1 spacing; measured at most 0.08);
-  - water held plus out minus in equal to the initial water (the buffers included) to the log's
-    six digits (bound 1e-5: one particle is 2.5e-4 of it)."""
+  - the flow's water (not the buffer's) held plus out minus in equal to the initial water to the
+    log's six digits (bound 1e-5: one particle is 2.5e-4 of it)."""
 import os
 import sys
 from pathlib import Path
@@ -52,8 +53,9 @@ for xs in sections:
     errors[f"x = {xs} m"] = np.mean(through[xs]) / q - 1
 gauges = np.atleast_2d(np.loadtxt(case / "postProcessing" / "depth" / "0" / "depth.dat"))
 depth = gauges[gauges[:, 0] >= t0, 1:].mean(axis=0)
-initial = frames[0][1]["mass"].sum() + 40 * rho * dx * dx  # the channel and the buffer's 4 x 10 particles
-balance = (frames[-1][1]["mass"].sum() + outflow[-1][1] - inflow[-1][1] - initial) / initial
+initial = frames[0][1]["mass"].sum()  # the start's water: the buffer is filled at the first step
+last = frames[-1][1]
+balance = (last["mass"][last["inlet"] == 0].sum() + outflow[-1][1] - inflow[-1][1] - initial) / initial
 
 print("discharge against U H = %.4f m^2/s (t >= %g s): " % (q, t0) + ", ".join(f"{k} {100 * v:+.2f}%" for k, v in errors.items()))
 print("depth: " + ", ".join(f"{d:.5f}" for d in depth) + f" m (H = {H} m; at most {np.max(np.abs(depth - H)) / dx:.3f} spacings off)")
