@@ -2,6 +2,7 @@
 // the file, entry and limit, or bounded, never NaN.
 
 #include "DemTestCase.H"
+#include "error/NonFiniteState.H"
 
 #include <gtest/gtest.h>
 
@@ -135,5 +136,30 @@ TEST(DemSafety, GrainsLeavingTheBoundsAreLoggedThenStopOrRemoved)
             EXPECT_EQ(c.grains.id()[0], 0);
         }
         std::filesystem::remove_all(dir);
+    }
+}
+
+// A grain given a non-finite load: the advance throws NonFiniteState for its set naming it, with
+// the grain put back at a finite position (the last neighbour-list build's), so the error
+// snapshot can show where it was.
+TEST(DemSafety, NonFiniteLoadNamesTheGrain)
+{
+    DemTestCase<2> c;
+    c.add(vec(0, 0.01), 2.7e-3);
+    c.add(vec(0.01, 0.01), 2.7e-3);
+    DemSolver<2>& s = c.start("contactModel { normal linear; tangential none; }\ngrainGrain { stiffness 1000; restitution 0.5; }\n");
+    GrainLoads<2> loads;
+    loads.force = {vec(0, 0), vec(std::nan(""), 0)};
+    try
+    {
+        s.advance(1e-4, &loads);
+        FAIL() << "no NonFiniteState";
+    }
+    catch (const NonFiniteState& e)
+    {
+        EXPECT_EQ(e.set(), "grains");
+        ASSERT_EQ(e.particles().size(), 1u) << e.what();
+        EXPECT_EQ(c.grains.id()[e.particles()[0]], 1) << e.what();
+        EXPECT_TRUE(c.grains.position()[e.particles()[0]].allFinite());
     }
 }

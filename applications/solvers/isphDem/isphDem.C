@@ -6,10 +6,12 @@
 
 #include "dictionary/Dictionary.H"
 #include "error/FatalError.H"
+#include "error/NonFiniteState.H"
 #include "FunctionObjectList.H"
 #include "global/ArgList.H"
 #include "io/ParaViewState.H"
 #include "io/ParticleOutput.H"
+#include "io/VTKWriter.H"
 #include "profiling/PhaseTimers.H"
 #include "case/CaseSettings.H"
 #include "openBoundaries/Inlets.H"
@@ -191,87 +193,112 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     std::cout << "Starting time loop\n\n";
     bool warnedStep = false;
     const double initialDeltaT = time.deltaT();
-    while (time.loop())
+    // A blow-up (NonFiniteState) leaves the offending particles in VTK/<set>_error.vtp, at their
+    // positions before the failed step; the times written before stay as they were.
+    std::string lastWritten = time.timeName();
+    try
     {
-        if (isph) std::cout << "Courant Number max: " << isph->courantNumber(time.deltaT()) << "  deltaT = " << time.deltaT() << '\n';
-        else std::cout << "deltaT = " << time.deltaT() << '\n';
-        std::cout << "Time = " << time.timeName() << "\n\n";
-        if (dem) dem->sortByCell(time.timeIndex());
-        // Open boundaries act between steps (so that the function objects see the water the step
-        // made): the flow's water leaves through the outlets, the inlets release what crossed
-        // their planes and refill their buffers, whose motion the solver then takes as given.
-        if (!outlets.empty())
+        while (time.loop())
         {
-            outlets.apply(*water);
-            outlets.report(std::cout);
-        }
-        if (!inlets.empty())
-        {
-            inlets.feed(*water);
-            inlets.report(std::cout);
-        }
-        const bool wet = !water || water->size() > 0;
-        if (!wet)
-        {
-            std::cout << "All the water has left through the outlets: writing this time and stopping\n";
-            time.writeAndStop();
-        }
-        if (coupling && wet)
-        {
-            coupling->advance(*water, *dem, time.deltaT());
-            if (coupling->twoWay()) isph->setCouplingTerms(&coupling->waterAcceleration(), &coupling->porosityRate());
-            std::cout << coupling->stepReport() << '\n';
-        }
-        if (isph && wet)
-        {
-            if (medium) isph->setMaxViscosityFactor(medium->apply(*water, isphSettings.nu));
-            isph->step(time.deltaT());
-            isph->lastSolve().print(std::cout, "p");
-            std::cout << "Free-surface particles = " << isph->nFreeSurface() << ", max |U| = " << isph->maxSpeed() << '\n';
-            // The implicit resistance has no step limit; an explicit one would need dt < 2 / rate.
-            if (medium && isph->resistanceRate() > 0)
-                std::cout << "Porous resistance: fastest decay " << isph->resistanceRate() << " 1/s (explicit limit "
-                          << 2 / isph->resistanceRate() << " s, step " << time.deltaT() << " s)\n";
-        }
-        if (dem)
-        {
-            if (!coupling || !wet) dem->advance(time.deltaT());
-            std::cout << "DEM: " << dem->subStepsLastAdvance() << " sub-steps of " << dem->lastSubStep() << " s, "
-                      << dem->nGrainContacts() << " grain and " << dem->nWallContacts() << " wall contacts, max overlap "
-                      << 100 * dem->maxOverlapRatio() << "% of d, max |U| = " << dem->maxSpeed()
-                      << ", kinetic energy " << dem->translationalEnergy() + dem->rotationalEnergy() << " J\n";
-        }
-        if (stopSignal) time.writeAndStop();
-        if (time.writeTime())
-        {
-            PhaseTimers::Scope s(timers, tOutput);
-            output.write(time.timeName(), time.value(), time.timeIndex(), format, outputSets, [&](const fs::path& dir)
+            if (isph) std::cout << "Courant Number max: " << isph->courantNumber(time.deltaT()) << "  deltaT = " << time.deltaT() << '\n';
+            else std::cout << "deltaT = " << time.deltaT() << '\n';
+            std::cout << "Time = " << time.timeName() << "\n\n";
+            if (dem) dem->sortByCell(time.timeIndex());
+            // Open boundaries act between steps (so that the function objects see the water the step
+            // made): the flow's water leaves through the outlets, the inlets release what crossed
+            // their planes and refill their buffers, whose motion the solver then takes as given.
+            if (!outlets.empty())
             {
-                time.writeState(dir);
-                if (dem) dem->writeContactHistory(dir / grains->name());
-            });
-            time.recordWrite(time.timeName());
-            std::cout << "Writing time " << time.timeName() << '\n';
+                outlets.apply(*water);
+                outlets.report(std::cout);
+            }
+            if (!inlets.empty())
+            {
+                inlets.feed(*water);
+                inlets.report(std::cout);
+            }
+            const bool wet = !water || water->size() > 0;
+            if (!wet)
+            {
+                std::cout << "All the water has left through the outlets: writing this time and stopping\n";
+                time.writeAndStop();
+            }
+            if (coupling && wet)
+            {
+                coupling->advance(*water, *dem, time.deltaT());
+                if (coupling->twoWay()) isph->setCouplingTerms(&coupling->waterAcceleration(), &coupling->porosityRate());
+                std::cout << coupling->stepReport() << '\n';
+            }
+            if (isph && wet)
+            {
+                if (medium) isph->setMaxViscosityFactor(medium->apply(*water, isphSettings.nu));
+                isph->step(time.deltaT());
+                isph->lastSolve().print(std::cout, "p");
+                std::cout << "Free-surface particles = " << isph->nFreeSurface() << ", max |U| = " << isph->maxSpeed() << '\n';
+                // The implicit resistance has no step limit; an explicit one would need dt < 2 / rate.
+                if (medium && isph->resistanceRate() > 0)
+                    std::cout << "Porous resistance: fastest decay " << isph->resistanceRate() << " 1/s (explicit limit "
+                              << 2 / isph->resistanceRate() << " s, step " << time.deltaT() << " s)\n";
+            }
+            if (dem)
+            {
+                if (!coupling || !wet) dem->advance(time.deltaT());
+                std::cout << "DEM: " << dem->subStepsLastAdvance() << " sub-steps of " << dem->lastSubStep() << " s, "
+                          << dem->nGrainContacts() << " grain and " << dem->nWallContacts() << " wall contacts, max overlap "
+                          << 100 * dem->maxOverlapRatio() << "% of d, max |U| = " << dem->maxSpeed()
+                          << ", kinetic energy " << dem->translationalEnergy() + dem->rotationalEnergy() << " J\n";
+            }
+            if (stopSignal) time.writeAndStop();
+            if (time.writeTime())
+            {
+                PhaseTimers::Scope s(timers, tOutput);
+                output.write(time.timeName(), time.value(), time.timeIndex(), format, outputSets, [&](const fs::path& dir)
+                {
+                    time.writeState(dir);
+                    if (dem) dem->writeContactHistory(dir / grains->name());
+                });
+                time.recordWrite(time.timeName());
+                lastWritten = time.timeName();
+                std::cout << "Writing time " << time.timeName() << '\n';
+            }
+            state.time = time.value(), state.timeIndex = time.timeIndex();
+            state.writeTime = time.writeTime(), state.lastStep = !time.running();
+            functions.execute(state);
+            time.printExecutionTime(std::cout);
+            if (!isph) continue;  // grains only: the outer step stays as controlDict says, DEM sub-steps inside
+            const double stable = std::min(isph->stableDeltaT(time.maxCo()), coupling ? coupling->stableDeltaT() : 1e300);
+            // A step a thousand times below the requested one means the flow has blown up: stop
+            // cleanly instead of crawling on towards NaN. (Impacts take the step down by 10-20 times;
+            // a coupled run that blew up at 2 mm crawled on at 1e-4 of its first step, 150 km/s.)
+            if (stable < 1e-3 * initialDeltaT)
+                throw FatalError("the stable time step fell to " + std::to_string(stable) + " s at t = " + time.timeName()
+                                 + " (max |U| = " + std::to_string(isph->maxSpeed()) + " m/s): the flow is unstable");
+            if (!time.adjustTimeStep() && stable < time.deltaT() && !warnedStep)
+            {
+                warning("deltaT " + std::to_string(time.deltaT()) + " s exceeds the stable step " + std::to_string(stable)
+                        + " s (CFL, viscous, acceleration and drag limits): using the stable step");
+                warnedStep = true;
+            }
+            time.setDeltaT(stable);
         }
-        state.time = time.value(), state.timeIndex = time.timeIndex();
-        state.writeTime = time.writeTime(), state.lastStep = !time.running();
-        functions.execute(state);
-        time.printExecutionTime(std::cout);
-        if (!isph) continue;  // grains only: the outer step stays as controlDict says, DEM sub-steps inside
-        const double stable = std::min(isph->stableDeltaT(time.maxCo()), coupling ? coupling->stableDeltaT() : 1e300);
-        // A step a thousand times below the requested one means the flow has blown up: stop
-        // cleanly instead of crawling on towards NaN. (Impacts take the step down by 10-20 times;
-        // a coupled run that blew up at 2 mm crawled on at 1e-4 of its first step, 150 km/s.)
-        if (stable < 1e-3 * initialDeltaT)
-            throw FatalError("the stable time step fell to " + std::to_string(stable) + " s at t = " + time.timeName()
-                             + " (max |U| = " + std::to_string(isph->maxSpeed()) + " m/s): the flow is unstable");
-        if (!time.adjustTimeStep() && stable < time.deltaT() && !warnedStep)
-        {
-            warning("deltaT " + std::to_string(time.deltaT()) + " s exceeds the stable step " + std::to_string(stable)
-                    + " s (CFL, viscous, acceleration and drag limits): using the stable step");
-            warnedStep = true;
-        }
-        time.setDeltaT(stable);
+    }
+    catch (const NonFiniteState& e)
+    {
+        for (const ParticleSet<Dim>& s : sets)
+            if (s.name() == e.set())
+            {
+                ParticleSet<Dim> bad(s);
+                std::vector<char> keep(s.size(), 0);
+                for (std::size_t i : e.particles())
+                    if (i < keep.size()) keep[i] = 1;
+                bad.keep(keep);
+                const fs::path file = caseDir / "VTK" / (s.name() + "_error.vtp");
+                fs::create_directories(file.parent_path());
+                writeVTP(bad, file);
+                std::cerr << "\nWrote the " << bad.size() << " offending particle(s) of set '" << s.name() << "' to " << file.string()
+                          << "; the last time written is " << lastWritten << "\n";
+            }
+        throw;
     }
     if (!inlets.empty() || !outlets.empty())
     {

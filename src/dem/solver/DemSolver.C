@@ -3,6 +3,7 @@
 #include "contact/ContactForce.H"
 #include "dictionary/Dictionary.H"
 #include "error/FatalError.H"
+#include "error/NonFiniteState.H"
 #include "fileOps/fileOps.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
@@ -432,21 +433,33 @@ bool DemSolver<Dim>::drift(double h)
     const auto& v = grains_.template field<Vector<Dim>>("U");
     const auto& origin = grains_.template field<Vector<Dim>>("verletOrigin");
     double maxMove2 = 0, maxSpeed2 = 0;
-    #pragma omp parallel for schedule(static) reduction(max : maxMove2, maxSpeed2) if (parallel())
+    long nonFinite = 0;  // counted apart: std::max drops a NaN
+    #pragma omp parallel for schedule(static) reduction(max : maxMove2, maxSpeed2) reduction(+ : nonFinite) if (parallel())
     for (std::size_t i = 0; i < grains_.size(); ++i)
     {
         x[i] += h * v[i];
-        maxMove2 = std::max(maxMove2, (x[i] - origin[i]).squaredNorm());
+        const double move2 = (x[i] - origin[i]).squaredNorm();
+        maxMove2 = std::max(maxMove2, move2);
         maxSpeed2 = std::max(maxSpeed2, v[i].squaredNorm());
+        if (!std::isfinite(move2)) ++nonFinite;
     }
     maxHalfSpeed_ = std::sqrt(maxSpeed2);
-    if (!std::isfinite(maxMove2))
+    if (nonFinite > 0 || !std::isfinite(maxMove2))
     {
+        // The grains that went bad are put back where the last neighbour-list build saw them
+        // (finite, within the skin of where they were), for the error snapshot.
         std::string ids;
-        for (std::size_t i = 0; i < grains_.size() && ids.size() < 200; ++i)
-            if (!x[i].allFinite()) ids += " " + std::to_string(grains_.id()[i]);
-        throw FatalError("DEM: grain positions became NaN or infinite at t = " + str(time_) + " (grain ids" + ids
-                         + "): the contact parameters or loads are unstable");
+        std::vector<std::size_t> bad;
+        for (std::size_t i = 0; i < grains_.size(); ++i)
+            if (!x[i].allFinite())
+            {
+                if (ids.size() < 200) ids += " " + std::to_string(grains_.id()[i]);
+                bad.push_back(i);
+                x[i] = origin[i];
+            }
+        throw NonFiniteState("DEM: " + std::to_string(bad.size()) + " grain position(s) of set '" + grains_.name()
+                             + "' became NaN or infinite at t = " + str(time_) + " (grain ids" + ids
+                             + "): the contact parameters or loads are unstable", grains_.name(), bad);
     }
     if (settings_.bounded) findLostGrains();
     // Rebuild when a grain may have moved into a pair not listed (half the skin each way).

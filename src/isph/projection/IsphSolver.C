@@ -1,5 +1,6 @@
 #include "IsphSolver.H"
 #include "error/FatalError.H"
+#include "error/NonFiniteState.H"
 #include "kernels/LatticeSums.H"
 
 #include <Eigen/LU>
@@ -355,6 +356,20 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     {
         PhaseTimers::Scope s(timers_, tSolve_);
         lastSolve_ = pressureSolver_->solve(matrix_, rhs_, pressure_);
+        // A non-finite residual comes from a non-finite state (a predicted velocity, a source):
+        // name those particles rather than blame the solver.
+        if (!std::isfinite(lastSolve_.finalResidual))
+        {
+            std::vector<std::size_t> bad;
+            for (std::size_t i = 0; i < nf; ++i)
+                if (!uStar_[i].allFinite() || !std::isfinite(densityRatio_[i]) || (row_[i] >= 0 && !std::isfinite(rhs_[row_[i]])))
+                    bad.push_back(i);
+            std::ostringstream os;
+            os << bad.size() << " water particle(s) of set '" << fluid_.name()
+               << "' have a non-finite predicted velocity or pressure source in the step of " << dt << " s";
+            if (!bad.empty()) os << ", the first id " << fluid_.id()[bad.front()] << " at (" << x[bad.front()].transpose() << ")";
+            throw NonFiniteState(os.str(), fluid_.name(), bad);
+        }
         if (!lastSolve_.converged && pressureSolver_->stopOnFailure())
         {
             std::ostringstream os;
@@ -388,7 +403,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         auto& rho = fluid_.template field<scalar>("rho");
         findNearestWalls();
         double maxSpeed = 0, maxAcceleration = 0;
-#pragma omp parallel for schedule(static) reduction(max : maxSpeed, maxAcceleration)
+        long nonFinite = 0;  // counted apart: std::max drops a NaN
+#pragma omp parallel for schedule(static) reduction(max : maxSpeed, maxAcceleration) reduction(+ : nonFinite)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
@@ -414,6 +430,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             maxAcceleration = std::max(maxAcceleration, ((uNew - u[i]) / dt).norm());
             u[i] = uNew;
             maxSpeed = std::max(maxSpeed, uNew.norm());
+            if (!std::isfinite(uNew.squaredNorm())) ++nonFinite;
             rho[i] = rho0 * (porous ? eps[i] : 1.0) * densityRatio_[i];  // the apparent density
         }
         shift_.assign(nf, Vector<Dim>::Zero());
@@ -441,16 +458,20 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             }
             waveSpeed_ = std::sqrt(gn * (hi - lo + dx_));
         }
-        // A non-finite state stops the run here, naming a particle, instead of spreading NaN.
-        if (!std::isfinite(maxSpeed) || !std::isfinite(maxAcceleration))
+        // A non-finite state stops the run here, naming the particles (at their positions before
+        // the step, which the set gets back), instead of spreading NaN.
+        if (nonFinite > 0 || !std::isfinite(maxSpeed) || !std::isfinite(maxAcceleration))
+        {
+            std::vector<std::size_t> bad;
             for (std::size_t i = 0; i < nf; ++i)
-                if (!u[i].allFinite() || !std::isfinite(p[i]))
-                {
-                    std::ostringstream os;
-                    os << "water particle id " << fluid_.id()[i] << " at (" << xOld_[i].transpose()
-                       << ") has a non-finite velocity or pressure after the step of " << dt << " s";
-                    throw FatalError(os.str());
-                }
+                if (!std::isfinite(u[i].squaredNorm()) || !std::isfinite(p[i])) bad.push_back(i);  // (overflow too)
+            x = xOld_;
+            std::ostringstream os;
+            os << bad.size() << " water particle(s) of set '" << fluid_.name() << "' have a non-finite velocity or pressure after the step of "
+               << dt << " s";
+            if (!bad.empty()) os << ", the first id " << fluid_.id()[bad.front()] << " at (" << xOld_[bad.front()].transpose() << ")";
+            throw NonFiniteState(os.str(), fluid_.name(), bad);
+        }
     }
 }
 
