@@ -5,6 +5,7 @@
 
 #include "error/NonFiniteState.H"
 #include "projection/IsphSolver.H"
+#include "PeriodicWater.H"
 #include "testHelpers.H"
 
 #include <gtest/gtest.h>
@@ -19,40 +20,22 @@ namespace
 const double dx = 1e-3, rho = 1000;
 const int n = 12;
 
-// A periodic box of n x n still water particles, no gravity: every pressure is free but for the
-// imposed ones (or the pinned lowest, without them).
-ParticleSet<2> box()
+// A band of three columns of the box given (velocity, pressure).
+ImposedWater<2> band(const ParticleSet<2>& water, const Vector2& velocity, double pressure)
 {
-    ParticleSet<2> water("water", ParticleKind::fluid);
-    water.addField<Vector2>("U");
-    water.addField<scalar>("p");
-    auto& m = water.addField<scalar>("mass");
-    water.append(std::size_t(n * n));
-    for (int i = 0; i < n * n; ++i)
-    {
-        water.position()[std::size_t(i)] = Vector2((i % n + 0.5) * dx, (i / n + 0.5) * dx);
-        m[std::size_t(i)] = rho * dx * dx;
-    }
-    return water;
+    ImposedWater<2> imposed;
+    imposed.imposed.assign(water.size(), 0);
+    imposed.velocity.assign(water.size(), velocity);
+    imposed.pressure.assign(water.size(), pressure);
+    for (std::size_t i = 0; i < water.size(); ++i) imposed.imposed[i] = water.position()[i].x() < 3 * dx;
+    return imposed;
 }
 
-IsphSettings<2> settings()
+// No gravity, so every pressure is free but for the imposed ones; shifting on, so that the
+// buffer's exemption from it is tested.
+IsphSolver<2> solverFor(ParticleSet<2>& water, PhaseTimers& timers)
 {
-    IsphSettings<2> s;
-    s.rho0 = rho, s.nu = 1e-6, s.gravity = Vector2::Zero();
-    s.shiftingCoefficient = 0.1;  // on, so that the buffer's exemption from it is tested
-    Domain<2> d;
-    d.lower = Vector2::Zero();
-    d.upper = Vector2::Constant(n * dx);
-    d.periodic = {true, true};
-    s.periodicDomain = d;
-    return s;
-}
-
-std::unique_ptr<PressureSolver> pcg()
-{
-    return PressureSolver::New(Dictionary::parse("solvers { p { solver PCG; preconditioner diagonal; tolerance 1e-12; relTol 0; } }",
-                                                 "system/fvSolution"), "p");
+    return IsphSolver<2>(water, nullptr, periodicSettings(n, dx, rho, 1e-6, Vector2::Zero(), 0.1), tightPcg(), timers);
 }
 }  // namespace
 
@@ -61,14 +44,10 @@ std::unique_ptr<PressureSolver> pcg()
 // sign or size gives anything else), and nothing moves.
 TEST(ImposedWater, DirichletPressureFillsAStillBox)
 {
-    ParticleSet<2> water = box();
+    ParticleSet<2> water = periodicWater(n, dx, rho);
     PhaseTimers timers;
-    IsphSolver<2> solver(water, nullptr, settings(), pcg(), timers);
-    ImposedWater<2> imposed;
-    imposed.imposed.assign(water.size(), 0);
-    imposed.velocity.assign(water.size(), Vector2::Zero());
-    imposed.pressure.assign(water.size(), 123.0);
-    for (std::size_t i = 0; i < water.size(); ++i) imposed.imposed[i] = water.position()[i].x() < 3 * dx;
+    IsphSolver<2> solver = solverFor(water, timers);
+    const ImposedWater<2> imposed = band(water, Vector2::Zero(), 123.0);
     solver.setImposedWater(&imposed);
     const auto x0 = water.position();
     solver.step(1e-4);
@@ -83,14 +62,10 @@ TEST(ImposedWater, DirichletPressureFillsAStillBox)
 // no shifting) and keep that velocity.
 TEST(ImposedWater, MovesExactlyAsGiven)
 {
-    ParticleSet<2> water = box();
+    ParticleSet<2> water = periodicWater(n, dx, rho);
     PhaseTimers timers;
-    IsphSolver<2> solver(water, nullptr, settings(), pcg(), timers);
-    ImposedWater<2> imposed;
-    imposed.imposed.assign(water.size(), 0);
-    imposed.velocity.assign(water.size(), Vector2(0.1, 0.02));
-    imposed.pressure.assign(water.size(), 0.0);
-    for (std::size_t i = 0; i < water.size(); ++i) imposed.imposed[i] = water.position()[i].x() < 3 * dx;
+    IsphSolver<2> solver = solverFor(water, timers);
+    const ImposedWater<2> imposed = band(water, Vector2(0.1, 0.02), 0.0);
     solver.setImposedWater(&imposed);
     const auto x0 = water.position();
     const double dt = 1e-3;
@@ -107,9 +82,9 @@ TEST(ImposedWater, MovesExactlyAsGiven)
 // it, and every particle is back where it was before the step.
 TEST(ImposedWater, NonFiniteStateNamesTheParticles)
 {
-    ParticleSet<2> water = box();
+    ParticleSet<2> water = periodicWater(n, dx, rho);
     PhaseTimers timers;
-    IsphSolver<2> solver(water, nullptr, settings(), pcg(), timers);
+    IsphSolver<2> solver = solverFor(water, timers);
     const std::size_t bad = 77;
     water.field<Vector2>("U")[bad] = Vector2(std::nan(""), 0);
     const auto x0 = water.position();

@@ -6,6 +6,7 @@
 
 #include "PorousMedium.H"
 #include "projection/IsphSolver.H"
+#include "PeriodicWater.H"
 #include "testHelpers.H"
 
 #include <gtest/gtest.h>
@@ -13,47 +14,12 @@
 #include <cmath>
 
 using namespace sphdem;
+using namespace sphdem::test;
 
 namespace
 {
 
 const double dx = 1e-3, rho = 1000, nu = 1e-6;
-
-// A periodic box of n x n water particles on a square lattice.
-ParticleSet<2> periodicWater(int n)
-{
-    ParticleSet<2> water("water", ParticleKind::fluid);
-    water.addField<Vector2>("U");
-    water.addField<scalar>("p");
-    auto& m = water.addField<scalar>("mass");
-    water.append(std::size_t(n * n));
-    for (int i = 0; i < n * n; ++i)
-    {
-        water.position()[std::size_t(i)] = Vector2((i % n + 0.5) * dx, (i / n + 0.5) * dx);
-        m[std::size_t(i)] = rho * dx * dx;
-    }
-    return water;
-}
-
-IsphSettings<2> periodicSettings(int n, const Vector2& g)
-{
-    IsphSettings<2> s;
-    s.rho0 = rho, s.nu = nu, s.gravity = g;
-    s.shiftingCoefficient = 0;
-    Domain<2> d;
-    d.lower = Vector2::Zero();
-    d.upper = Vector2::Constant(n * dx);
-    d.periodic = {true, true};
-    s.periodicDomain = d;
-    return s;
-}
-
-std::unique_ptr<PressureSolver> pcg()
-{
-    const Dictionary d = Dictionary::parse("solvers { p { solver PCG; preconditioner diagonal; tolerance 1e-12; relTol 0; } }",
-                                                  "system/fvSolution");
-    return PressureSolver::New(d, "p");
-}
 
 // Porous fields as setPorosity leaves them: the medium's values, and the water mass eps rho V0.
 void setPorous(const PorousMedium<2>& medium, ParticleSet<2>& water)
@@ -91,11 +57,11 @@ TEST(PorousFlow, DarcyForchheimerVelocityInAPeriodicBlock)
     for (const Case& c : cases)
     {
         const int n = 12;
-        ParticleSet<2> water = periodicWater(n);
+        ParticleSet<2> water = periodicWater(n, dx, rho);
         const PorousMedium<2> medium = uniformMedium(c.eps, c.d);
         setPorous(medium, water);
         PhaseTimers timers;
-        IsphSolver<2> solver(water, nullptr, periodicSettings(n, Vector2(c.G, 0)), pcg(), timers);
+        IsphSolver<2> solver(water, nullptr, periodicSettings(n, dx, rho, nu, Vector2(c.G, 0)), tightPcg(), timers);
         const PorousLocal l = medium.local(c.eps, c.d, nu);
         const double a = l.resistance.a, b = l.resistance.b;
         const double U = (-a + std::sqrt(a * a + 4 * b * c.G)) / (2 * b);
@@ -119,16 +85,16 @@ TEST(PorousFlow, DarcyForchheimerVelocityInAPeriodicBlock)
 TEST(PorousFlow, PorosityOneIsTheClearWaterSolverBitForBit)
 {
     const int n = 16;
-    std::array<ParticleSet<2>, 2> water{periodicWater(n), periodicWater(n)};
+    std::array<ParticleSet<2>, 2> water{periodicWater(n, dx, rho), periodicWater(n, dx, rho)};
     const PorousMedium<2> medium = uniformMedium(1.0, 1e-3);
     setPorous(medium, water[1]);
     for (auto& w : water)
         for (std::size_t i = 0; i < w.size(); ++i)
             w.field<Vector2>("U")[i] = Vector2(0.01 * std::sin(2 * M_PI * w.position()[i].y() / (n * dx)), 0.002 * std::cos(2 * M_PI * w.position()[i].x() / (n * dx)));
     PhaseTimers timers;
-    IsphSettings<2> settings = periodicSettings(n, Vector2(0, 0));
+    IsphSettings<2> settings = periodicSettings(n, dx, rho, nu, Vector2(0, 0));
     settings.nu = 1e-4;
-    IsphSolver<2> clear(water[0], nullptr, settings, pcg(), timers), porous(water[1], nullptr, settings, pcg(), timers);
+    IsphSolver<2> clear(water[0], nullptr, settings, tightPcg(), timers), porous(water[1], nullptr, settings, tightPcg(), timers);
     for (int k = 0; k < 50; ++k)
     {
         clear.step(1e-4);
