@@ -72,10 +72,34 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     dx_ = std::pow(volume0_, 1.0 / Dim);
     h_ = settings.kernel.smoothingLengthRatio * dx_;
     support_ = supportRatio(settings.kernel.kernel) * h_;
+    refuseCoincidentWater();
     n0_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) { return latticeNumberDensity<Dim>(k, dx_, support_); });
     laplacianScale_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) {
         return laplacianNormalisation<Dim>(k, dx_, support_, 0.01 * h_ * h_);
     });
+}
+
+template<int Dim>
+void IsphSolver<Dim>::refuseCoincidentWater()
+{
+    // Two water particles at one point (overlapping fluid regions, a set written twice) have no
+    // direction between them: the pressure cannot part them, and their doubled mass would stay
+    // where it is for the whole run. Closer than a millionth of a spacing counts as one point.
+    const auto& x = fluid_.position();
+    all_ = x;
+    cells_.build(all_, 0.5 * dx_, searchDomain());
+    buildPairList(x, all_, cells_, 1e-6 * dx_, true, pairs_);
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (pairs_.begin(i) < pairs_.end(i))
+        {
+            const std::size_t j = pairs_.neighbours[pairs_.begin(i)];
+            std::ostringstream os;
+            os << "water set '" << fluid_.name() << "': particles id " << fluid_.id()[i] << " and " << fluid_.id()[j]
+               << " are at the same point (" << x[i].transpose() << "), and " << pairs_.nPairs() / 2
+               << " pair(s) in all: the input holds the same water twice (overlapping fluid regions in "
+                  "createParticlesDict?)";
+            throw FatalError(os.str());
+        }
 }
 
 template<int Dim>

@@ -103,6 +103,7 @@ private:
     template<class Kernel> void computeShift(const Kernel& kernel, double dt);
     template<class Kernel> void pinFloatingClusters(const Kernel& kernel, std::vector<scalar>& surface);
     Domain<Dim> searchDomain() const;
+    void refuseCoincidentWater();  // stops with the first pair of water particles at one point
     // onWall(w, term) receives each wall pair's term V_w (p_i + p_w) grad W of the sum.
     template<class Kernel, class WallTerm>
     Vector<Dim> conservativeGradient(const Kernel& kernel, std::size_t i, double dt, const std::vector<Vector<Dim>>& wallNormal,
