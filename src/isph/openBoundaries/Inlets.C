@@ -163,7 +163,7 @@ void Inlets<Dim>::addLayer(ParticleSet<Dim>& water, std::size_t zone, double s)
         water.position()[a] = layer[k];
         m[a] = rho_ * std::pow(dx_, Dim);
         u[a] = z.velocity * normal(z);
-        p[a] = rho_ * gravity_.norm() * std::max(0.0, z.level - height(layer[k]));
+        p[a] = hydrostaticPressure(z, layer[k]);
         tag[a] = label(zone + 1);
         if (eps) (*eps)[a] = 1;  // the buffer is clear water
     }
@@ -243,7 +243,7 @@ void Inlets<Dim>::feed(ParticleSet<Dim>& water)
             const Zone& z = zones_[std::size_t(tags[a] - 1)];
             imposed_.imposed[a] = 1;
             imposed_.velocity[a] = z.velocity * normal(z);
-            imposed_.pressure[a] = rho_ * gravity_.norm() * std::max(0.0, z.level - height(water.position()[a]));
+            imposed_.pressure[a] = hydrostaticPressure(z, water.position()[a]);
         }
 }
 

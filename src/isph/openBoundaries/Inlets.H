@@ -29,6 +29,7 @@
 #include "particleSet/ParticleSet.H"
 #include "projection/IsphSolver.H"
 
+#include <algorithm>
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -83,6 +84,11 @@ private:
     double behindPlane(const Zone& z, const Vector<Dim>& x) const { return z.sign * (x[z.axis] - z.plane); }
     bool inBuffer(const Zone& z, const Vector<Dim>& x) const;
     double height(const Vector<Dim>& x) const;
+    // rho |g| (level - height): the buffer's pressure at x (0 above the level).
+    double hydrostaticPressure(const Zone& z, const Vector<Dim>& x) const
+    {
+        return rho_ * gravity_.norm() * std::max(0.0, z.level - height(x));
+    }
     double inflowVelocity(const Zone& z, const ParticleSet<Dim>& water) const;
     void addLayer(ParticleSet<Dim>& water, std::size_t zone, double s);
 

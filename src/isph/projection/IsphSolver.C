@@ -283,9 +283,10 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         // more iterations than the setups they saved (pressure solve 545 s against 325 s).
         row_.assign(nf, -1);
         long rows = 0;
+        nSurface_ = 0;
         for (std::size_t i = 0; i < nf; ++i)
-            if (surface[i] == 0 && !isImposed(i)) row_[i] = rows++;
-        nSurface_ = std::size_t(std::count_if(surface.begin(), surface.end(), [](scalar f) { return f > 0; }));
+            if (surface[i] > 0) ++nSurface_;
+            else if (!isImposed(i)) row_[i] = rows++;
         rhs_.setZero(rows);
         pressure_.resize(rows);
         const double alpha = settings_.densityRelaxation;
