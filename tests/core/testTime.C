@@ -98,6 +98,35 @@ TEST(Time, adjustableRunTimeLandsOnWriteTimes)
     fs::remove_all(dir);
 }
 
+// A run stopped between write times (SIGTERM) and continued from the time it wrote there must take
+// the uninterrupted run's steps and write at its times, bit for bit: write times count from t = 0.
+TEST(Time, aContinuedRunWritesAtTheUninterruptedTimes)
+{
+    const std::string settings = "startFrom latestTime; startTime 0; endTime 0.3; deltaT 1e-3; adjustTimeStep yes;"
+                                 " maxDeltaT 0.007; writeControl adjustableRunTime; writeInterval 0.05;";
+    const fs::path whole = makeCase("whole", settings), parts = makeCase("parts", settings);
+    Time uninterrupted(whole);
+    const auto expected = writeTimes(uninterrupted, 0.013);
+    {
+        Time first(parts);
+        while (first.loop())
+        {
+            first.setDeltaT(0.013);
+            if (first.value() > 0.06) first.writeAndStop();  // between the writes at 0.05 and 0.1
+            if (first.writeTime()) fs::create_directories(first.timePath()), first.writeState(first.timePath());
+        }
+        ASSERT_GT(first.value(), 0.05);
+        ASSERT_LT(first.value(), 0.1);
+    }
+    Time continued(parts);
+    const auto writes = writeTimes(continued, 0.013);
+    ASSERT_EQ(writes.size(), 5u);
+    for (std::size_t i = 0; i < writes.size(); ++i) EXPECT_EQ(writes[i], expected[i + 1]) << "write " << i;
+    EXPECT_EQ(continued.timeIndex(), uninterrupted.timeIndex());
+    fs::remove_all(whole);
+    fs::remove_all(parts);
+}
+
 TEST(Time, deltaTGrowsAtMostTwentyPercentPerStep)
 {
     const fs::path dir = makeCase("growth", "startFrom startTime; startTime 0; endTime 1; deltaT 1e-4; adjustTimeStep yes; writeControl runTime; writeInterval 1;");

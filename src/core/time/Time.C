@@ -53,7 +53,7 @@ Time::Time(const fs::path& caseDir)
     if (fs::exists(state))
     {
         const Dictionary d = Dictionary::read(state);
-        timeIndex_ = startTimeIndex_ = long(d.get<label>("index"));
+        timeIndex_ = long(d.get<label>("index"));
         value_ = d.get<double>("value");
         if (adjustTimeStep_)
         {
@@ -61,6 +61,27 @@ Time::Time(const fs::path& caseDir)
             deltaT0_ = d.getChecked<double>("deltaT0", positive, "a time step > 0");
         }
     }
+    resetWriteIndex();
+}
+
+void Time::resetWriteIndex()
+{
+    // Write times count from t = 0 (and the time index from 0), not from the start of this run:
+    // a run continued from any time it wrote, a SIGTERM's time too, then writes at the very times,
+    // and lands its steps on them exactly as, the uninterrupted run.
+    switch (writeControl_)
+    {
+        case WriteControl::timeStep: writeTimeIndex_ = 0; break;
+        case WriteControl::runTime:
+        case WriteControl::adjustableRunTime: writeTimeIndex_ = runTimeWriteIndex(); break;
+        case WriteControl::clockTime: writeTimeIndex_ = long(std::floor(elapsedClockTime() / writeInterval_)); break;
+        case WriteControl::cpuTime: writeTimeIndex_ = long(std::floor(elapsedCpuTime() / writeInterval_)); break;
+    }
+}
+
+long Time::runTimeWriteIndex() const
+{
+    return long(std::floor((value_ + 0.5 * deltaT_) / writeInterval_));
 }
 
 void Time::writeState(const fs::path& timeDir) const
@@ -142,6 +163,7 @@ bool Time::readIfModified()
         const double oldDeltaT = deltaT_;
         readSettings(fresh);
         if (adjustTimeStep_) deltaT_ = oldDeltaT;  // the solver keeps control of the step
+        resetWriteIndex();  // a new writeControl or writeInterval counts from now
         controlDict_ = std::move(fresh);
         std::cout << "Re-reading object controlDict from file " << controlDictPath_.string() << '\n';
         return true;
@@ -185,12 +207,12 @@ void Time::advance()
     switch (writeControl_)
     {
         case WriteControl::timeStep:
-            writeTime_ = (timeIndex_ - startTimeIndex_) % long(writeInterval_) == 0;
+            writeTime_ = timeIndex_ % long(writeInterval_) == 0;
             break;
         case WriteControl::runTime:
         case WriteControl::adjustableRunTime:
         {
-            const long index = long(std::floor((value_ - startTime_ + 0.5 * deltaT_) / writeInterval_));
+            const long index = runTimeWriteIndex();
             if (index > writeTimeIndex_)
             {
                 writeTime_ = true;
@@ -239,7 +261,7 @@ void Time::adjustToWriteTimes()
 {
     if (adjustTimeStep_ && writeControl_ == WriteControl::adjustableRunTime)
     {
-        const double toNextWrite = std::max(0.0, (writeTimeIndex_ + 1) * writeInterval_ - (value_ - startTime_));
+        const double toNextWrite = std::max(0.0, (writeTimeIndex_ + 1) * writeInterval_ - value_);
         const double steps = toNextWrite / deltaT_ - 1e-10;
         if (steps < 1e15)
         {

@@ -86,6 +86,9 @@ public:
 private:
     void readSettings(const Dictionary& dict);
     void adjustToWriteTimes();
+    void resetWriteIndex();
+    // The number of runTime write intervals from t = 0 to this time (half a step counts as there).
+    long runTimeWriteIndex() const;
 
     std::filesystem::path caseDir_;
     std::filesystem::path controlDictPath_;
@@ -102,7 +105,7 @@ private:
     int writePrecision_ = 6, timePrecision_ = 6, purgeWrite_ = 0;
 
     double value_ = 0;
-    long timeIndex_ = 0, startTimeIndex_ = 0;
+    long timeIndex_ = 0;
     long writeTimeIndex_ = 0;
     bool writeTime_ = false, stopRequested_ = false;
     std::deque<std::string> writtenTimes_;

@@ -73,6 +73,8 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     h_ = settings.kernel.smoothingLengthRatio * dx_;
     support_ = supportRatio(settings.kernel.kernel) * h_;
     refuseCoincidentWater();
+    // The Courant number logged before the first step: a restarted run's water already moves.
+    for (const Vector<Dim>& v : fluid.template field<Vector<Dim>>("U")) maxSpeed_ = std::max(maxSpeed_, v.norm());
     n0_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) { return latticeNumberDensity<Dim>(k, dx_, support_); });
     laplacianScale_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) {
         return laplacianNormalisation<Dim>(k, dx_, support_, 0.01 * h_ * h_);
