@@ -3,6 +3,7 @@
 // and .pvd series are written atomically and survive restarts.
 
 #include "io/NativeFieldIO.H"
+#include "io/ParticleOutput.H"
 #include "io/VTKWriter.H"
 #include "dictionary/Dictionary.H"
 #include "fileOps/fileOps.H"
@@ -190,5 +191,31 @@ TEST(ParticleIO, pvdSeriesContinuesAcrossARestart)
     EXPECT_NE(text.find("timestep=\"0.10000000000000001\""), std::string::npos) << text;
     EXPECT_NE(text.find("water_2b.vtp"), std::string::npos) << text;
     EXPECT_EQ(text.find("water_2.vtp"), std::string::npos) << text;
+    fs::remove_all(dir);
+}
+
+// A kill after a time directory is renamed but before its .vtp is written leaves the series
+// without that time; the run continued from it writes it (and leaves whole series alone).
+TEST(ParticleIO, resumeFillsTheStartTimeMissingFromTheSeries)
+{
+    const fs::path dir = scratchDirectory("resume");
+    const ParticleSet<2> water = randomSet<2>(50);
+    const std::vector<const ParticleSet<2>*> sets{&water};
+    {
+        ParticleOutput<2> first(dir, 0);
+        first.write("0", 0, 0, StreamFormat::binary, sets);
+    }
+    writeTimeDirectory(dir / "0.1", [&](const fs::path& tmp) { writeParticleSet(water, tmp / "water", "0.1/water", StreamFormat::binary); });
+    ParticleOutput<2> continued(dir, 0.1);
+    continued.resume(0.1, 7, sets);
+    const auto entries = PVDSeries(dir / "VTK" / "water.pvd", 1e9).entries();
+    ASSERT_EQ(entries.size(), 2u);
+    EXPECT_EQ(entries.back().second, "water_7.vtp");
+    EXPECT_TRUE(fs::exists(dir / "VTK" / "water_7.vtp"));
+    // Resumed again from the same time: nothing to do, the file stays the one written.
+    const auto stamp = fs::last_write_time(dir / "VTK" / "water_7.vtp");
+    ParticleOutput<2>(dir, 0.1).resume(0.1, 8, sets);
+    EXPECT_FALSE(fs::exists(dir / "VTK" / "water_8.vtp"));
+    EXPECT_EQ(fs::last_write_time(dir / "VTK" / "water_7.vtp"), stamp);
     fs::remove_all(dir);
 }

@@ -33,8 +33,18 @@ namespace fs = std::filesystem;
 namespace
 {
 
+// The first SIGTERM or SIGINT asks for a write at the end of the step, then a clean stop; a second
+// one (Ctrl-C again) stops at once, as the default action does.
 volatile std::sig_atomic_t stopSignal = 0;
-void onSignal(int signal) { stopSignal = signal; }
+void onSignal(int signal)
+{
+    if (stopSignal)
+    {
+        std::signal(signal, SIG_DFL);
+        std::raise(signal);
+    }
+    stopSignal = signal;
+}
 
 // Joins several wall sets into one for the solver (walls do not move, so this happens once).
 template<int Dim>
@@ -153,13 +163,12 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     for (const auto& s : sets) outputSets.push_back(&s);
     ParticleOutput<Dim> output(caseDir, time.value());
     for (const ParticleSet<Dim>* w : walls) output.markStatic(w->name());
+    output.resume(time.value(), time.timeIndex(), outputSets);
     std::vector<StateSet> stateSets;
     for (const auto& s : sets) stateSets.push_back({s.name(), s.kind()});
     writeParaViewState(caseDir, stateSets, Dim, isph ? isph->spacing() : 0.0);
     const std::size_t tOutput = timers.phase("output");
     const StreamFormat format = time.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
-    std::signal(SIGTERM, onSignal);
-    std::signal(SIGINT, onSignal);
 
     // The function objects of controlDict (measurements written to postProcessing/) and what
     // they see after each step.
@@ -248,6 +257,26 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
                           << 100 * dem->maxOverlapRatio() << "% of d, max |U| = " << dem->maxSpeed()
                           << ", kinetic energy " << dem->translationalEnergy() + dem->rotationalEnergy() << " J\n";
             }
+            // The next step is chosen before the write, so that a time directory holds the step an
+            // uninterrupted run takes next and a restart from it continues step for step. (Grains only:
+            // the outer step stays as controlDict says, DEM sub-steps inside.)
+            if (isph)
+            {
+                const double stable = std::min(isph->stableDeltaT(time.maxCo()), coupling ? coupling->stableDeltaT() : 1e300);
+                // A step a thousand times below the requested one means the flow has blown up: stop
+                // cleanly instead of crawling on towards NaN. (Impacts take the step down by 10-20 times;
+                // a coupled run that blew up at 2 mm crawled on at 1e-4 of its first step, 150 km/s.)
+                if (stable < 1e-3 * initialDeltaT)
+                    throw FatalError("the stable time step fell to " + std::to_string(stable) + " s at t = " + time.timeName()
+                                     + " (max |U| = " + std::to_string(isph->maxSpeed()) + " m/s): the flow is unstable");
+                if (!time.adjustTimeStep() && stable < time.deltaT() && !warnedStep)
+                {
+                    warning("deltaT " + std::to_string(time.deltaT()) + " s exceeds the stable step " + std::to_string(stable)
+                            + " s (CFL, viscous, acceleration and drag limits): using the stable step");
+                    warnedStep = true;
+                }
+                time.setDeltaT(stable);
+            }
             if (stopSignal) time.writeAndStop();
             if (time.writeTime())
             {
@@ -265,21 +294,6 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
             state.writeTime = time.writeTime(), state.lastStep = !time.running();
             functions.execute(state);
             time.printExecutionTime(std::cout);
-            if (!isph) continue;  // grains only: the outer step stays as controlDict says, DEM sub-steps inside
-            const double stable = std::min(isph->stableDeltaT(time.maxCo()), coupling ? coupling->stableDeltaT() : 1e300);
-            // A step a thousand times below the requested one means the flow has blown up: stop
-            // cleanly instead of crawling on towards NaN. (Impacts take the step down by 10-20 times;
-            // a coupled run that blew up at 2 mm crawled on at 1e-4 of its first step, 150 km/s.)
-            if (stable < 1e-3 * initialDeltaT)
-                throw FatalError("the stable time step fell to " + std::to_string(stable) + " s at t = " + time.timeName()
-                                 + " (max |U| = " + std::to_string(isph->maxSpeed()) + " m/s): the flow is unstable");
-            if (!time.adjustTimeStep() && stable < time.deltaT() && !warnedStep)
-            {
-                warning("deltaT " + std::to_string(time.deltaT()) + " s exceeds the stable step " + std::to_string(stable)
-                        + " s (CFL, viscous, acceleration and drag limits): using the stable step");
-                warnedStep = true;
-            }
-            time.setDeltaT(stable);
         }
     }
     catch (const NonFiniteState& e)
@@ -318,8 +332,11 @@ int main(int argc, char** argv)
         ArgList args("isphDem", "Stabilized ISPH water solver with DEM grains (SPH-DEM, transmissive drag model).");
         args.addNote("Reads the particle sets of the start time (made by createParticles) and the case\n"
                      "dictionaries; writes time directories and VTK/<set>.pvd. SIGTERM or SIGINT write the\n"
-                     "current time and stop cleanly.");
+                     "current time and stop cleanly (a second one stops at once).");
         if (!args.parse(argc, argv)) return 0;
+        // From the start, so that a signal during the set-up is not fatal: the first step writes and stops.
+        std::signal(SIGTERM, onSignal);
+        std::signal(SIGINT, onSignal);
         args.printBanner(std::cout);
         const auto start = std::chrono::steady_clock::now();
         PhaseTimers timers;

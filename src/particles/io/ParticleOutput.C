@@ -1,5 +1,8 @@
 #include "ParticleOutput.H"
 
+#include <algorithm>
+#include <cmath>
+
 namespace sphdem
 {
 
@@ -21,16 +24,38 @@ fs::path ParticleOutput<Dim>::write(const std::string& timeName, double time, lo
         if (extra) extra(tmp);
     });
     for (const ParticleSet<Dim>* set : sets)
-    {
-        if (static_.count(set->name()) && series_.count(set->name())) continue;
-        const std::string file = set->name() + "_" + std::to_string(index) + ".vtp";
-        writeVTP(*set, caseDir_ / "VTK" / file);
-        auto it = series_.find(set->name());
-        if (it == series_.end())
-            it = series_.emplace(set->name(), PVDSeries(caseDir_ / "VTK" / (set->name() + ".pvd"), restartTime_)).first;
-        it->second.add(time, file);
-    }
+        if (!static_.count(set->name()) || !series_.count(set->name())) writeVTK(*set, time, index);
     return timeDir;
+}
+
+template<int Dim>
+void ParticleOutput<Dim>::resume(double time, long index, const std::vector<const ParticleSet<Dim>*>& sets)
+{
+    for (const ParticleSet<Dim>* set : sets)
+    {
+        const auto& entries = series(set->name()).entries();
+        const bool whole = std::any_of(entries.begin(), entries.end(), [&](const auto& e) {
+            return (static_.count(set->name()) || std::abs(e.first - time) <= 1e-12 * std::max(1.0, std::abs(time)))
+                   && fs::exists(caseDir_ / "VTK" / e.second);
+        });
+        if (!whole) writeVTK(*set, time, index);
+    }
+}
+
+template<int Dim>
+PVDSeries& ParticleOutput<Dim>::series(const std::string& set)
+{
+    auto it = series_.find(set);
+    if (it == series_.end()) it = series_.emplace(set, PVDSeries(caseDir_ / "VTK" / (set + ".pvd"), restartTime_)).first;
+    return it->second;
+}
+
+template<int Dim>
+void ParticleOutput<Dim>::writeVTK(const ParticleSet<Dim>& set, double time, long index)
+{
+    const std::string file = set.name() + "_" + std::to_string(index) + ".vtp";
+    writeVTP(set, caseDir_ / "VTK" / file);
+    series(set.name()).add(time, file);
 }
 
 template class ParticleOutput<2>;

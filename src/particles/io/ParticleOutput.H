@@ -27,6 +27,11 @@ public:
     // time directories keep it at every write, since a restart reads them.
     void markStatic(const std::string& set) { static_.insert(set); }
 
+    // A run starts from a complete time directory, but a kill between its rename and the VTK files
+    // may have left the series without it: this writes the start time's .vtp of each set whose
+    // series lacks it (or its file), so that the series stays whole across restarts.
+    void resume(double time, long index, const std::vector<const ParticleSet<Dim>*>& sets);
+
     // `extra(tmpDir)` adds further files to the time directory before it is renamed (e.g. the
     // time state). Returns the time directory.
     std::filesystem::path write(const std::string& timeName, double time, long index, StreamFormat format,
@@ -34,6 +39,9 @@ public:
                                 const std::function<void(const std::filesystem::path&)>& extra = {});
 
 private:
+    PVDSeries& series(const std::string& set);
+    void writeVTK(const ParticleSet<Dim>& set, double time, long index);
+
     std::filesystem::path caseDir_;
     double restartTime_;
     std::map<std::string, PVDSeries> series_;
