@@ -2,3 +2,4 @@ sphdem_test(testPressureSolvers SOURCES testPressureSolvers.C DEPENDS isph LABEL
 sphdem_test(testOutlets SOURCES testOutlets.C DEPENDS isph LABELS isph)
 sphdem_test(testInlets SOURCES testInlets.C DEPENDS isph LABELS isph)
 sphdem_test(testImposedWater SOURCES testImposedWater.C DEPENDS isph LABELS isph)
+sphdem_test(testIsphRestart SOURCES testIsphRestart.C DEPENDS isph LABELS isph)

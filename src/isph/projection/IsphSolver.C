@@ -58,9 +58,12 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     }
     fluid.template addField<scalar>("rho", settings.rho0);
     fluid.template addField<scalar>("freeSurface");
-    // The lattice volume V0 (it sets dx and h): each particle stands for V = m / (eps rho0), V0
-    // where it was made (setPorosity gives the water made inside a porous zone the mass eps rho0 V0);
-    // particles that moved into another porosity since have other volumes, so V0 is the median.
+    // The lattice volume V0 (it sets dx and h): the set's spacing if it knows it (createParticles
+    // records it); otherwise each particle stands for V = m / (eps rho0), V0 where it was made
+    // (setPorosity gives the water made inside a porous zone the mass eps rho0 V0), and V0 is the
+    // median, recorded with the set so that its restarts keep it.
+    if (fluid.spacing() > 0) volume0_ = std::pow(fluid.spacing(), Dim);
+    else
     {
         const auto& mass = fluid.template field<scalar>("mass");
         const std::vector<scalar>* eps = fluid.hasField("porosity") ? &fluid.template field<scalar>("porosity") : nullptr;
@@ -69,7 +72,8 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
         std::nth_element(volumes.begin(), volumes.begin() + long(volumes.size() / 2), volumes.end());
         volume0_ = volumes[volumes.size() / 2];
     }
-    dx_ = std::pow(volume0_, 1.0 / Dim);
+    dx_ = fluid.spacing() > 0 ? fluid.spacing() : std::pow(volume0_, 1.0 / Dim);
+    fluid.setSpacing(dx_);
     h_ = settings.kernel.smoothingLengthRatio * dx_;
     support_ = supportRatio(settings.kernel.kernel) * h_;
     refuseCoincidentWater();

@@ -85,6 +85,7 @@ ParticleSet<Dim>& ParticleGenerator<Dim>::setFor(const std::string& name, Partic
     }
     sets_.emplace_back(name, kind);
     ParticleSet<Dim>& s = sets_.back();
+    s.setSpacing(spacing_);
     s.template addField<Vector<Dim>>("U");
     if (kind == ParticleKind::grain)
     {

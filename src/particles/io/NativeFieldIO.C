@@ -169,6 +169,7 @@ void writeParticleSet(const ParticleSet<Dim>& set, const fs::path& setDir, const
     props.set("dimension", label(Dim));
     props.set("size", label(set.size()));
     props.set("nextId", set.nextId());
+    if (set.spacing() > 0) props.set("spacing", set.spacing());
     TokenList list{Token::punct('(')};
     for (const std::string& name : set.fieldNames())
     {
@@ -243,6 +244,7 @@ ParticleSet<Dim> readParticleSet(const fs::path& setDir, const std::string& name
                                                         + "' (valid: scalar label vector)");
     }
     set.setNextId(props.get<label>("nextId"));
+    if (props.find("spacing")) set.setSpacing(props.getChecked<double>("spacing", [](double s) { return s > 0; }, "a spacing > 0"));
     return set;
 }
 

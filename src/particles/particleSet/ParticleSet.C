@@ -38,7 +38,7 @@ ParticleSet<Dim>::ParticleSet(std::string name, ParticleKind kind) : name_(std::
 
 template<int Dim>
 ParticleSet<Dim>::ParticleSet(const ParticleSet& other)
-    : name_(other.name_), kind_(other.kind_), nextId_(other.nextId_), order_(other.order_)
+    : name_(other.name_), kind_(other.kind_), nextId_(other.nextId_), spacing_(other.spacing_), order_(other.order_)
 {
     for (const auto& [name, f] : other.fields_) fields_.emplace(name, f->clone());
     id_ = &typed<label>("id");

@@ -49,6 +49,11 @@ public:
     const std::vector<VectorType>& position() const { return position_->data(); }
     label nextId() const { return nextId_; }
     void setNextId(label next) { nextId_ = next; }
+    // The lattice spacing the set was made on (0: not known). It is kept in setProperties because
+    // the water's masses alone do not give it back once the grains' porosity has changed: a
+    // restarted run must keep the first run's smoothing length.
+    double spacing() const { return spacing_; }
+    void setSpacing(double spacing) { spacing_ = spacing; }
 
     // Named fields; T is scalar, label or VectorType.
     template<class T> std::vector<T>& addField(const std::string& name, const T& initial = zeroValue<T>());
@@ -66,6 +71,7 @@ private:
     std::string name_;
     ParticleKind kind_;
     label nextId_ = 0;
+    double spacing_ = 0;
     std::map<std::string, std::unique_ptr<ParticleFieldBase>> fields_;
     std::vector<std::string> order_;
     ParticleField<label>* id_ = nullptr;
