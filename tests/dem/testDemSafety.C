@@ -102,7 +102,8 @@ TEST(DemSafety, BadPropertiesNameEntryAndExpectation)
     m = error(ok + "walls { w { type plane; point (0 0 0); normal (0 0 1); } }\n");
     EXPECT_NE(m.find("'grainWall' is missing"), std::string::npos) << m;
     m = error(ok + "walls { w { type triSurfaceMesh; file missing.stl; grainWall { stiffness 1e3; restitution 0.5; } } }\n");
-    EXPECT_NE(m.find("missing.stl: surface file not found"), std::string::npos) << m;
+    EXPECT_NE(m.find("entry 'walls.w.file': "), std::string::npos) << m;
+    EXPECT_NE(m.find("missing.stl not found"), std::string::npos) << m;
 }
 
 // A grain thrown out of the bounds: logged by id in postProcessing/lostGrains/0/lostGrains.dat,

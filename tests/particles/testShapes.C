@@ -175,7 +175,8 @@ TEST(Shapes, brokenStlFilesAreRefused)
     e = errorOf([&] { shape<3>("type stl; file \"flipped.stl\";", dir); });
     EXPECT_NE(e.find("flipped.stl: inconsistent normals"), std::string::npos) << e;
     e = errorOf([&] { shape<3>("type stl; file \"absent.stl\";", dir); });
-    EXPECT_NE(e.find("absent.stl: surface file not found"), std::string::npos) << e;
+    EXPECT_NE(e.find("createParticlesDict:1: entry 'file': "), std::string::npos) << e;
+    EXPECT_NE(e.find("absent.stl not found"), std::string::npos) << e;
     std::ofstream(dir / "constant" / "triSurface" / "junk.stl") << "this is not an STL file\n";
     e = errorOf([&] { shape<3>("type stl; file \"junk.stl\";", dir); });
     EXPECT_NE(e.find("junk.stl: holds no triangles"), std::string::npos) << e;

@@ -195,7 +195,14 @@ const Dictionary* Dictionary::findDict(const std::string& key) const
 const Dictionary& Dictionary::subDict(const std::string& key) const
 {
     const Entry* e = find(key);
-    if (!e) throw FatalError(file_, line_, where(key) + ": sub-dictionary not found (expected '" + key + " { ... }')");
+    if (!e)
+    {
+        const std::string hint = closestMatch(key, keys());
+        const Entry* near = hint.empty() ? nullptr : find(hint);
+        throw FatalError(near ? near->file : file_, near ? near->line : line_,
+                         where(key) + ": sub-dictionary not found (expected '" + key + " { ... }'"
+                             + (hint.empty() ? ")" : "; found '" + hint + "': misspelt?)"));
+    }
     if (!e->isDict()) throw FatalError(e->file, e->line, where(key) + ": expected a sub-dictionary '{ ... }', found a value");
     return e->dict();
 }
@@ -213,7 +220,9 @@ ValueReader Dictionary::reader(const std::string& key) const
     if (!e)
     {
         const std::string hint = closestMatch(key, keys());
-        throw FatalError(file_, 0, where(key) + " is missing" + (hint.empty() ? "" : " (found '" + hint + "': misspelt?)"));
+        const Entry* near = hint.empty() ? nullptr : find(hint);
+        throw FatalError(near ? near->file : file_, near ? near->line : 0,
+                         where(key) + " is missing" + (hint.empty() ? "" : " (found '" + hint + "': misspelt?)"));
     }
     if (e->isDict()) throw FatalError(e->file, e->line, where(key) + ": expected a value, found a sub-dictionary");
     return ValueReader(e->tokens(), e->file, e->line, where(key));

@@ -48,7 +48,13 @@ void ValueReader::expectPunctuation(char c)
 
 void ValueReader::expectEnd()
 {
-    if (!atEnd()) fail("unexpected " + peek().describe() + " after the value");
+    if (atEnd()) return;
+    // Tokens from a later line than the entry's: its ';' is most likely lost, so name its line.
+    const Token& t = peek();
+    if (line_ > 0 && t.line > line_)
+        throw FatalError(file_, line_, context_ + ": unexpected " + t.describe() + " on line " + std::to_string(t.line)
+                                           + " after the value (missing ';'?)");
+    fail("unexpected " + t.describe() + " after the value");
 }
 
 scalar ValueReader::readScalar()

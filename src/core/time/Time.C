@@ -97,6 +97,12 @@ void Time::writeState(const fs::path& timeDir) const
 
 void Time::readSettings(const Dictionary& d)
 {
+    // OpenFOAM's entries that sphdem does not use (its cases carry them) are known too, so that
+    // only misspellings are warned about.
+    d.warnUnknownKeys({"FoamFile", "application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "adjustTimeStep",
+                       "maxCo", "maxDeltaT", "writeControl", "writeInterval", "purgeWrite", "writeFormat", "writePrecision",
+                       "writeCompression", "timeFormat", "timePrecision", "runTimeModifiable", "functions", "libs",
+                       "graphFormat", "maxAlphaCo", "DebugSwitches", "InfoSwitches", "OptimisationSwitches"});
     endTime_ = d.get<double>("endTime");
     deltaT_ = d.getChecked<double>("deltaT", positive, "a time step > 0");
     writeControl_ = selectNamedOrDefault<WriteControl>(d, "writeControl",

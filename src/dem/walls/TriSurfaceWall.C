@@ -27,7 +27,7 @@ TriSurfaceWall<Dim>::TriSurfaceWall(const std::string& name, const Dictionary& d
     : Wall<Dim>(name, dict)
 {
     dict.warnUnknownKeys({"type", "file", "scale", "rotate", "translate", "z0", "motion", "grainWall"});
-    const fs::path file = caseDir / "constant" / "triSurface" / dict.get<std::string>("file");
+    const fs::path file = surfaceFile(dict, caseDir);
     file_ = file.filename().string();
     vtkSmartPointer<vtkPolyData> surface = readSurfaceMesh(file, readSurfaceTransform(dict));
     vtkNew<vtkIdList> ids;

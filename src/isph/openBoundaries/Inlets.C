@@ -35,8 +35,7 @@ Inlets<Dim> Inlets<Dim>::read(const fs::path& caseDir, double dx, double R, doub
         Zone z;
         z.name = e.keyword();
         z.type = selectNamed<Type>(d, "type", {{"velocity", Type::velocity}, {"level", Type::level}}, "inlet");
-        const Dictionary* box = d.findDict("buffer");
-        if (!box) throw FatalError(e.file, e.line, where + ": expected a buffer sub-dictionary (buffer { min (..); max (..); })");
+        const Dictionary* box = &d.subDict("buffer");
         z.lower = box->get<Vector<Dim>>("min");
         z.upper = box->get<Vector<Dim>>("max");
         if (!(z.upper.array() > z.lower.array()).all()) box->reader("max").fail("expected max > min in every component");

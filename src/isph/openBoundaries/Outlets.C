@@ -25,10 +25,8 @@ Outlets<Dim> Outlets<Dim>::read(const fs::path& caseDir)
     {
         if (!e.isDict())
             throw FatalError(e.file, e.line, list->where(e.keyword()) + ": expected an outlet dictionary (<name> { geometry { type box; ... } })");
-        const Dictionary* geometry = e.dict().findDict("geometry");
-        if (!geometry)
-            throw FatalError(e.file, e.line, list->where(e.keyword()) + ": expected a geometry sub-dictionary (e.g. geometry { type box; min (..); max (..); })");
-        outlets.zones_.push_back({e.keyword(), readShape<Dim>(*geometry, caseDir)});
+        e.dict().warnUnknownKeys({"geometry"});
+        outlets.zones_.push_back({e.keyword(), readShape<Dim>(e.dict().subDict("geometry"), caseDir)});
     }
     return outlets;
 }

@@ -11,7 +11,9 @@ template<int Dim>
 Vector<Dim> readGravity(const fs::path& caseDir)
 {
     const fs::path file = caseDir / "constant" / "g";
-    if (!fs::exists(file)) return Vector<Dim>::Zero();
+    if (!fs::exists(file))
+        throw FatalError(file.string(), 0, "file not found: every case states its gravity here (value (0 -9.81 0); "
+                                           "value (0 0 0) for none)");
     const Dictionary d = Dictionary::read(file);
     const Vector3 g = d.get<Vector3>("value");
     if (Dim == 2 && g.z() != 0)
@@ -27,6 +29,7 @@ KernelSettings readKernelSettings(const fs::path& caseDir)
     const fs::path file = caseDir / "system" / "sphSchemes";
     if (!fs::exists(file)) return k;
     const Dictionary d = Dictionary::read(file);
+    d.warnUnknownKeys({"FoamFile", "kernel", "smoothingLengthRatio"});
     if (d.found("kernel")) k.kernel = readKernelType(d, "kernel");
     k.smoothingLengthRatio = d.getCheckedOrDefault<double>(
         "smoothingLengthRatio", k.smoothingLengthRatio, [](double r) { return r >= 0.8 && r <= 3; },

@@ -124,6 +124,13 @@ void ParticleGenerator<Dim>::generate()
         if (!kindEntry) throw FatalError(region.file(), region.line(), region.where("kind") + " is missing (fluid, wall or grain)");
         const ParticleKind kind = kindFromName(region.get<std::string>("kind"), kindEntry->file, kindEntry->line);
         s.kind = kindName(kind);
+        // Misspelt optional entries would be ignored: warn, naming the entry meant.
+        std::vector<std::string> known{"kind", "set", "geometry", "carve"};
+        const std::vector<std::string> own = kind == ParticleKind::fluid ? std::vector<std::string>{"lattice", "density", "hydrostatic", "velocity"}
+                                             : kind == ParticleKind::wall ? std::vector<std::string>{"side", "layers", "density", "open"}
+                                             : std::vector<std::string>{"diameter", "distribution", "packing", "pitch", "count", "seed", "density", "fixed"};
+        known.insert(known.end(), own.begin(), own.end());
+        region.warnUnknownKeys(known);
         const auto shape = readShape<Dim>(region.subDict("geometry"), caseDir_);
         const Shape<Dim>* shapePtr = shape.get();
         // Where this region's particles are (negative inside): what it carves from earlier sets.

@@ -223,7 +223,7 @@ std::unique_ptr<Shape<Dim>> readShape(const Dictionary& dict, const fs::path& ca
     }
     if (type == "stl")
     {
-        const fs::path file = caseDir / "constant" / "triSurface" / dict.get<std::string>("file");
+        const fs::path file = surfaceFile(dict, caseDir);
         auto surface = std::make_shared<TriSurface>(file, readSurfaceTransform(dict));
         // In 2D the surface is cut by the plane z = z0 (by default the middle of its extent).
         const double z0 = dict.getOrDefault<double>("z0", 0.5 * (surface->lower().z() + surface->upper().z()));

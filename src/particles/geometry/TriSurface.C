@@ -49,6 +49,16 @@ TriSurface::Defects TriSurface::inspect(vtkPolyData* surface)
     return d;
 }
 
+fs::path surfaceFile(const Dictionary& dict, const fs::path& caseDir)
+{
+    const std::string name = dict.get<std::string>("file");
+    const fs::path file = caseDir / "constant" / "triSurface" / name;
+    if (!fs::exists(file))
+        throw FatalError(dict.file(), dict.find("file")->line,
+                         dict.where("file") + ": " + file.string() + " not found (surfaces go in constant/triSurface/)");
+    return file;
+}
+
 vtkSmartPointer<vtkPolyData> readSurfaceMesh(const fs::path& file, const SurfaceTransform& t)
 {
     const std::string name = file.string();

@@ -30,6 +30,9 @@ struct SurfaceTransform
 // scale, rotate { axis; angle; } and translate entries of a surface dictionary (all optional).
 SurfaceTransform readSurfaceTransform(const Dictionary& dict);
 
+// <caseDir>/constant/triSurface/<file> of the entry `file`; a missing file is an error at that entry.
+std::filesystem::path surfaceFile(const Dictionary& dict, const std::filesystem::path& caseDir);
+
 // The triangles of an STL file (ascii or binary), vertices merged, transformed; no closedness
 // check (walls may be open surfaces). FatalError if missing or without triangles.
 vtkSmartPointer<vtkPolyData> readSurfaceMesh(const std::filesystem::path& file, const SurfaceTransform& transform);

@@ -218,8 +218,9 @@ ParticleSet<Dim> readParticleSet(const fs::path& setDir, const std::string& name
         const StreamFormat format = formatName == "binary" ? StreamFormat::binary : StreamFormat::ascii;
         const auto check = [&](std::size_t n) {
             if (n != std::size_t(size))
-                throw FatalError(file.string(), 0, "holds " + std::to_string(n) + " values but setProperties says "
-                                                       + std::to_string(size) + " particles");
+                throw FatalError(propsFile.string(), props.find("size")->line,
+                                 "entry 'size': says " + std::to_string(size) + " particles, but " + file.string() + " holds "
+                                     + std::to_string(n) + " values");
         };
         if (type == "scalar")
         {
@@ -257,12 +258,26 @@ void writeTimeDirectory(const fs::path& timeDir, const std::function<void(const 
     replaceDirectory(temporary, timeDir);
 }
 
+namespace
+{
+// Every directory of a time but uniform/ is a particle set: one without setProperties is damaged,
+// and skipping it would run on without that set (and write times without it).
+bool isParticleSetDirectory(const fs::directory_entry& item)
+{
+    if (!item.is_directory() || item.path().filename() == "uniform") return false;
+    if (!fs::exists(item.path() / "setProperties"))
+        throw FatalError((item.path() / "setProperties").string(), 0,
+                         "not found: every particle set directory holds its setProperties (kind, size, fields)");
+    return true;
+}
+}  // namespace
+
 template<int Dim>
 std::vector<ParticleSet<Dim>> readTimeDirectory(const fs::path& timeDir)
 {
     std::vector<ParticleSet<Dim>> sets;
     for (const auto& item : fs::directory_iterator(timeDir))
-        if (fs::exists(item.path() / "setProperties"))
+        if (isParticleSetDirectory(item))
             sets.push_back(readParticleSet<Dim>(item.path(), item.path().filename().string()));
     std::sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) { return a.name() < b.name(); });
     return sets;
@@ -273,7 +288,7 @@ int timeDirectoryDimension(const fs::path& timeDir)
     if (!fs::is_directory(timeDir))
         throw FatalError(timeDir.string(), 0, "start time directory not found (run createParticles first)");
     for (const auto& item : fs::directory_iterator(timeDir))
-        if (fs::exists(item.path() / "setProperties"))
+        if (isParticleSetDirectory(item))
             return int(Dictionary::read(item.path() / "setProperties").get<label>("dimension"));
     throw FatalError(timeDir.string(), 0, "holds no particle set (run createParticles first)");
 }
