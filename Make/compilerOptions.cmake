@@ -15,3 +15,24 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Libraries and programs find each other inside platforms/ after installation.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 set(CMAKE_BUILD_WITH_INSTALL_RPATH OFF)
+
+# -DSPHDEM_SANITIZE=ON (tests/Allsanitize): AddressSanitizer (with its leak checker) and
+# UndefinedBehaviorSanitizer in every target; the first report stops the program, so a test fails.
+# Build type Sanitize: -O1 keeps the checks fast enough for the unit tests, asserts stay on.
+option(SPHDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SPHDEM_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g")
+
+# -DSPHDEM_FUZZ=ON with clang (tests/fuzz/Allrun): libFuzzer's coverage, ASan and UBSan in every
+# target, so that the fuzz targets see into the libraries they call.
+option(SPHDEM_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(SPHDEM_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "SPHDEM_FUZZ needs clang (libFuzzer): cmake -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()

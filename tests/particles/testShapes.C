@@ -12,6 +12,7 @@
 #include <vtkSphereSource.h>
 #include <vtkTriangleFilter.h>
 
+#include <cstdint>
 #include <fstream>
 
 using namespace sphdem;
@@ -177,6 +178,19 @@ TEST(Shapes, brokenStlFilesAreRefused)
     e = errorOf([&] { shape<3>("type stl; file \"absent.stl\";", dir); });
     EXPECT_NE(e.find("createParticlesDict:1: entry 'file': "), std::string::npos) << e;
     EXPECT_NE(e.find("absent.stl not found"), std::string::npos) << e;
+    // A binary file whose header announces more triangles than it holds (VTK allocated them all:
+    // 6 GB for the file the fuzzer found).
+    {
+        std::ofstream out(dir / "constant" / "triSurface" / "short.stl", std::ios::binary);
+        const std::string header(80, '\0');
+        const std::uint32_t count = 100000000;
+        out.write(header.data(), 80);
+        out.write(reinterpret_cast<const char*>(&count), 4);
+        out << std::string(100, '\0');
+    }
+    e = errorOf([&] { shape<3>("type stl; file \"short.stl\";", dir); });
+    EXPECT_NE(e.find("short.stl: a binary STL announcing 100000000 triangles needs 5000000084 bytes but the file has 184"),
+              std::string::npos) << e;
     std::ofstream(dir / "constant" / "triSurface" / "junk.stl") << "this is not an STL file\n";
     e = errorOf([&] { shape<3>("type stl; file \"junk.stl\";", dir); });
     EXPECT_NE(e.find("junk.stl: holds no triangles"), std::string::npos) << e;

@@ -13,6 +13,9 @@
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkTriangleFilter.h>
 
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <map>
 
 namespace sphdem
@@ -59,10 +62,40 @@ fs::path surfaceFile(const Dictionary& dict, const fs::path& caseDir)
     return file;
 }
 
+namespace
+{
+// VTK takes a file whose first 256 bytes are more than 5% non-text for binary STL and allocates
+// the triangles its header announces before reading them: a damaged file asked for 6 GB (found
+// by tests/fuzz). A binary file must hold the triangles it announces (84 + 50 n bytes).
+void refuseShortBinaryStl(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    char head[256];
+    in.read(head, sizeof head);
+    const std::streamsize n = in.gcount();
+    std::streamsize binary = 0;
+    for (std::streamsize i = 0; i < n; ++i)
+    {
+        const unsigned char c = static_cast<unsigned char>(head[i]);
+        if ((c < 32 || c > 126) && c != '\n' && c != '\r' && c != '\t') ++binary;
+    }
+    if (20 * binary <= n) return;  // text: VTK's ascii reader reads what is there
+    const auto size = fs::file_size(file);
+    std::uint32_t count = 0;
+    if (n >= 84) std::memcpy(&count, head + 80, sizeof count);
+    const std::uintmax_t needed = 84 + 50 * std::uintmax_t(count);
+    if (n < 84 || size < needed)
+        throw FatalError(file.string(), 0, "a binary STL announcing " + std::to_string(count) + " triangles needs "
+                                               + std::to_string(needed) + " bytes but the file has " + std::to_string(size)
+                                               + " (truncated, or not an STL file?)");
+}
+}  // namespace
+
 vtkSmartPointer<vtkPolyData> readSurfaceMesh(const fs::path& file, const SurfaceTransform& t)
 {
     const std::string name = file.string();
     if (!fs::exists(file)) throw FatalError(name, 0, "surface file not found");
+    refuseShortBinaryStl(file);
     vtkNew<vtkSTLReader> reader;
     reader->SetFileName(name.c_str());
     reader->MergingOn();  // shared vertices, so that edges connect triangles

@@ -1,0 +1,10 @@
+# libFuzzer targets, built only in a fuzzing build (tests/fuzz/Allrun: clang, -DSPHDEM_FUZZ=ON).
+if(SPHDEM_FUZZ)
+    add_executable(fuzzDictionary fuzzDictionary.C)
+    target_link_libraries(fuzzDictionary PRIVATE core)
+    add_executable(fuzzStl fuzzStl.C)
+    target_link_libraries(fuzzStl PRIVATE particles)
+    foreach(target fuzzDictionary fuzzStl)
+        target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    endforeach()
+endif()
