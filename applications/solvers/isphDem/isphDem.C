@@ -16,6 +16,7 @@
 #include "case/CaseSettings.H"
 #include "openBoundaries/Inlets.H"
 #include "openBoundaries/Outlets.H"
+#include "projection/EnergyGuard.H"
 #include "projection/IsphSolver.H"
 #include "PorousMedium.H"
 #include "step/SphDemCoupling.H"
@@ -199,6 +200,13 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     functions.start(state);
     if (!functions.empty()) std::cout << functions.size() << " function object(s), writing to postProcessing/\n";
 
+    // Water alone can only lose mechanical energy: not with grains or inlets (they bring their
+    // own), a mean pressure gradient (it drives the flow) or a periodic domain (water that wraps
+    // round along gravity changes its potential energy by a jump).
+    std::unique_ptr<EnergyGuard> energyGuard;
+    const double datum = isph ? isph->lowestHeight() : 0.0;
+    if (isph && !dem && inlets.empty() && !isphSettings.periodicDomain && isphSettings.meanPressureGradient.isZero())
+        energyGuard = std::make_unique<EnergyGuard>(isph->mechanicalEnergy(datum), isph->mechanicalEnergy(datum));
     std::cout << "Starting time loop\n\n";
     bool warnedStep = false;
     const double initialDeltaT = time.deltaT();
@@ -242,6 +250,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
             {
                 if (medium) isph->setMaxViscosityFactor(medium->apply(*water, isphSettings.nu));
                 isph->step(time.deltaT());
+                if (energyGuard) energyGuard->check(isph->mechanicalEnergy(datum), time.value(), [&] { return isph->fastestParticle(); });
                 isph->lastSolve().print(std::cout, "p");
                 std::cout << "Free-surface particles = " << isph->nFreeSurface() << ", max |U| = " << isph->maxSpeed() << '\n';
                 // The implicit resistance has no step limit; an explicit one would need dt < 2 / rate.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace sphdem
@@ -122,6 +123,51 @@ Domain<Dim> IsphSolver<Dim>::searchDomain() const
     d.lower.array() -= support_;
     d.upper.array() += support_;
     return d;
+}
+
+template<int Dim>
+double IsphSolver<Dim>::mechanicalEnergy(double datum) const
+{
+    const auto& m = fluid_.template field<scalar>("mass");
+    const auto& u = fluid_.template field<Vector<Dim>>("U");
+    const double g = settings_.gravity.norm();
+    const Vector<Dim> up = g > 0 ? Vector<Dim>(-settings_.gravity / g) : Vector<Dim>::Zero();
+    double energy = 0;
+#pragma omp parallel for schedule(static) reduction(+ : energy)
+    for (long li = 0; li < long(fluid_.size()); ++li)
+    {
+        const std::size_t i = std::size_t(li);
+        energy += m[i] * (0.5 * u[i].squaredNorm() + g * (up.dot(fluid_.position()[i]) - datum));
+    }
+    return energy;
+}
+
+template<int Dim>
+double IsphSolver<Dim>::lowestHeight() const
+{
+    const double g = settings_.gravity.norm();
+    if (g == 0) return 0;
+    const Vector<Dim> up = -settings_.gravity / g;
+    double lowest = std::numeric_limits<double>::max();
+    for (const Vector<Dim>& x : fluid_.position()) lowest = std::min(lowest, up.dot(x));
+    if (walls_)
+        for (const Vector<Dim>& x : walls_->position()) lowest = std::min(lowest, up.dot(x));
+    return lowest;
+}
+
+template<int Dim>
+std::string IsphSolver<Dim>::fastestParticle() const
+{
+    const auto& u = fluid_.template field<Vector<Dim>>("U");
+    if (u.empty()) return "no water";
+    std::size_t fastest = 0;
+    for (std::size_t i = 1; i < u.size(); ++i)
+        if (u[i].squaredNorm() > u[fastest].squaredNorm()) fastest = i;
+    std::ostringstream os;
+    os << "fastest: particle id " << fluid_.id()[fastest] << " at (";
+    for (int d = 0; d < Dim; ++d) os << (d ? " " : "") << fluid_.position()[fastest][d];
+    os << "), |U| = " << u[fastest].norm() << " m/s";
+    return os.str();
 }
 
 template<int Dim>

@@ -70,6 +70,12 @@ public:
     double maxSpeed() const { return maxSpeed_; }
     double courantNumber(double dt) const { return maxSpeed_ * dt / h_; }
     std::size_t nFreeSurface() const { return nSurface_; }
+    // The water's kinetic plus potential energy [J] (per metre in 2D), potential counted from
+    // the height `datum` along gravity; and the lowest height of water and walls.
+    double mechanicalEnergy(double datum) const;
+    double lowestHeight() const;
+    // "particle id 12 at (0.1 0.02), |U| = 3.1 m/s": where the fastest water is.
+    std::string fastestParticle() const;
     // Porous zones: the fastest decay rate (eps/c_r)(a + b|u_r|) of the last step [1/s]; an
     // explicit resistance would need dt < 2 / rate, the point-implicit one needs no limit.
     double resistanceRate() const { return resistanceRate_; }

@@ -14,7 +14,8 @@ The viscous column (nu = 1e-2, Re ~ 10) must be slower than the inviscid one, an
 run must report that it reduced the step.
 Stopping variants: exit status non-zero and one clear message naming what is wrong: coincident
 (the two particle ids at one point, and the overlapping regions as the likely cause), emptyWater
-(the empty set)."""
+(the empty set), lowPorosity (the energy guard: the water's energy rose; and every time written
+before the stop below the columns' speed bound, so that nothing absurd is left on disk)."""
 import os
 import sys
 from pathlib import Path
@@ -58,7 +59,8 @@ for variant, bound in bounds.items():
 if not peak["viscous"] < peak["impact"]: failures.append("the viscous column is not slower")
 if "exceeds the stable step" not in (root / "largeStep" / "log.isphDem").read_text(): failures.append("no warning about the step")
 
-expected = {"coincident": ["at the same point", "overlapping fluid regions"], "emptyWater": ["water", "empty"]}
+expected = {"coincident": ["at the same point", "overlapping fluid regions"], "emptyWater": ["water", "empty"],
+            "lowPorosity": ["mechanical energy rose", "the flow is unstable"]}
 for variant, words in expected.items():
     status = int((root / variant / "exitStatus").read_text())
     logs = "".join(p.read_text() for p in sorted((root / variant).glob("log.*")))
@@ -67,4 +69,9 @@ for variant, words in expected.items():
     print(f"{variant:14s}: exit status {status}: {message}")
     if status == 0: failures.append(f"{variant} did not stop")
     if len(fatal) != 1 or not all(w in message for w in words): failures.append(f"{variant}: no single clear message")
+    if variant == "lowPorosity":
+        steps = list(sphdemPost.series(root / variant, "water"))
+        written = max(np.max(np.linalg.norm(d["U"], axis=1)) for _, d in steps)
+        print(f"{'':14s}  the times written reach t = {steps[-1][0]:g} s, largest speed {written:.3f} m/s (bound {column:.2f})")
+        if not written < column: failures.append(f"lowPorosity wrote speeds of {written:.2f} m/s before stopping")
 sys.exit("stability bounds broken: " + "; ".join(failures) if failures else 0)
