@@ -40,6 +40,13 @@ def compare(reference, run, names):
     return different
 
 
+def report_same(reference, run, names, total, what):
+    different = compare(reference, run, names)
+    print(f"{run.name}/: {len(names) - len(different)} of {total} {what} byte for byte the uninterrupted run's")
+    if different:
+        fail(f"{run.name}/: {len(different)} {what} differ from the uninterrupted run's, the first {different[0]}")
+
+
 def contacts(time_dir, set_name="beads"):
     text = (time_dir / set_name / "contactHistory").read_text()
 
@@ -64,10 +71,7 @@ expected, got = times(reference), times(killed)
 if got != expected:
     fail(f"killed/ has {len(got)} times, the uninterrupted run {len(expected)}: "
          f"missing {sorted(expected - got, key=float)[:5]}, extra {sorted(got - expected, key=float)[:5]}")
-different = compare(reference, killed, expected & got)
-print(f"killed/: {len(expected & got) - len(different)} of {len(expected)} steps byte for byte the uninterrupted run's")
-if different:
-    fail(f"{len(different)} times differ from the uninterrupted run, the first {different[0]}")
+report_same(reference, killed, expected & got, len(expected), "steps")
 
 # 2. What the kills exercised.
 kills = [line for line in report if line.startswith("killed ")]
@@ -104,10 +108,7 @@ extra = got - expected
 if not expected <= got or extra != {t for _, t in stopped if t not in expected}:
     fail(f"signalled/ should hold the uninterrupted write times plus the signals' times; missing "
          f"{sorted(expected - got, key=float)}, extra {sorted(extra, key=float)}")
-different = compare(reference, signalled, expected & got)
-print(f"signalled/: {len(expected & got) - len(different)} of {len(expected)} write times byte for byte the uninterrupted run's")
-if different:
-    fail(f"{len(different)} write times differ from the uninterrupted run, the first {different[0]}")
+report_same(reference, signalled, expected & got, len(expected), "write times")
 
 print("crash safety:", "FAILED" if failures else "passed")
 sys.exit(1 if failures else 0)
