@@ -206,7 +206,10 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
     std::unique_ptr<EnergyGuard> energyGuard;
     const double datum = isph ? isph->lowestHeight() : 0.0;
     if (isph && !dem && inlets.empty() && !isphSettings.periodicDomain && isphSettings.meanPressureGradient.isZero())
-        energyGuard = std::make_unique<EnergyGuard>(isph->mechanicalEnergy(datum), isph->mechanicalEnergy(datum));
+    {
+        const double start = isph->mechanicalEnergy(datum);  // all of it could be released
+        energyGuard = std::make_unique<EnergyGuard>(start, start);
+    }
     std::cout << "Starting time loop\n\n";
     bool warnedStep = false;
     const double initialDeltaT = time.deltaT();

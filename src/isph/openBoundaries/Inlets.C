@@ -35,10 +35,10 @@ Inlets<Dim> Inlets<Dim>::read(const fs::path& caseDir, double dx, double R, doub
         Zone z;
         z.name = e.keyword();
         z.type = selectNamed<Type>(d, "type", {{"velocity", Type::velocity}, {"level", Type::level}}, "inlet");
-        const Dictionary* box = &d.subDict("buffer");
-        z.lower = box->get<Vector<Dim>>("min");
-        z.upper = box->get<Vector<Dim>>("max");
-        if (!(z.upper.array() > z.lower.array()).all()) box->reader("max").fail("expected max > min in every component");
+        const Dictionary& box = d.subDict("buffer");
+        z.lower = box.get<Vector<Dim>>("min");
+        z.upper = box.get<Vector<Dim>>("max");
+        if (!(z.upper.array() > z.lower.array()).all()) box.reader("max").fail("expected max > min in every component");
         const Vector<Dim> direction = d.get<Vector<Dim>>("direction");
         int nonZero = 0;
         for (int k = 0; k < Dim; ++k)
@@ -50,7 +50,7 @@ Inlets<Dim> Inlets<Dim>::read(const fs::path& caseDir, double dx, double R, doub
         // rearmost layer, which has nothing behind it (it counts as free surface, p = 0) and
         // moves up to a spacing towards the plane before the next one enters.
         if (z.depth < R + dx - 1e-9 * dx)
-            throw FatalError(box->file(), box->line(), where + ".buffer: the buffer is " + std::to_string(z.depth)
+            throw FatalError(box.file(), box.line(), where + ".buffer: the buffer is " + std::to_string(z.depth)
                              + " m deep along the direction; expected at least the kernel support plus a spacing, "
                              + std::to_string(R + dx) + " m");
         double top = -std::numeric_limits<double>::max();  // the box's highest corner
