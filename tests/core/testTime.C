@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <thread>
 #include <unistd.h>
@@ -98,33 +99,65 @@ TEST(Time, adjustableRunTimeLandsOnWriteTimes)
     fs::remove_all(dir);
 }
 
-// A run stopped between write times (SIGTERM) and continued from the time it wrote there must take
-// the uninterrupted run's steps and write at its times, bit for bit: write times count from t = 0.
-TEST(Time, aContinuedRunWritesAtTheUninterruptedTimes)
+// A run stopped at any step (SIGTERM writes that time) and continued from it must take the
+// uninterrupted run's steps and write at its times, bit for bit, for every write control and for
+// fixed steps cut by the stability limit: write times count from t = 0, and uniform/time holds the
+// step taken and the next one. The solver's proposals depend on the step's index only, as a
+// restart reproduces them.
+namespace
 {
-    const std::string settings = "startFrom latestTime; startTime 0; endTime 0.3; deltaT 1e-3; adjustTimeStep yes;"
-                                 " maxDeltaT 0.007; writeControl adjustableRunTime; writeInterval 0.05;";
-    const fs::path whole = makeCase("whole", settings), parts = makeCase("parts", settings);
-    Time uninterrupted(whole);
-    const auto expected = writeTimes(uninterrupted, 0.013);
+double proposal(long index) { return index % 7 == 3 ? 0.004 : 0.013; }  // a limit that cuts some steps
+
+// (time, index) of every write of a run, stopped after step `stopAt` (0: never), from `dir`'s latest time.
+std::vector<std::pair<double, long>> writesOf(const fs::path& dir, long stopAt = 0)
+{
+    std::vector<std::pair<double, long>> writes;
+    Time time(dir);
+    while (time.loop())
     {
-        Time first(parts);
-        while (first.loop())
+        if (time.timeIndex() == stopAt) time.writeAndStop();
+        time.setDeltaT(proposal(time.timeIndex()));  // the solver picks the next step before the write
+        if (time.writeTime())
         {
-            first.setDeltaT(0.013);
-            if (first.value() > 0.06) first.writeAndStop();  // between the writes at 0.05 and 0.1
-            if (first.writeTime()) fs::create_directories(first.timePath()), first.writeState(first.timePath());
+            writes.emplace_back(time.value(), time.timeIndex());
+            fs::create_directories(time.timePath() / "uniform");
+            time.writeState(time.timePath());
         }
-        ASSERT_GT(first.value(), 0.05);
-        ASSERT_LT(first.value(), 0.1);
     }
-    Time continued(parts);
-    const auto writes = writeTimes(continued, 0.013);
-    ASSERT_EQ(writes.size(), 5u);
-    for (std::size_t i = 0; i < writes.size(); ++i) EXPECT_EQ(writes[i], expected[i + 1]) << "write " << i;
-    EXPECT_EQ(continued.timeIndex(), uninterrupted.timeIndex());
-    fs::remove_all(whole);
-    fs::remove_all(parts);
+    return writes;
+}
+}  // namespace
+
+TEST(Time, aRunContinuedFromAnyStepWritesAtTheUninterruptedTimes)
+{
+    for (const std::string control : {"writeControl adjustableRunTime; writeInterval 0.05; adjustTimeStep yes;",
+                                      "writeControl runTime; writeInterval 0.05; adjustTimeStep yes;",
+                                      // (growing steps that end just short of a write time: the write
+                                      // index must come from the step taken, not the next one)
+                                      "writeControl runTime; writeInterval 0.0107; adjustTimeStep yes;",
+                                      "writeControl timeStep; writeInterval 4; adjustTimeStep yes;",
+                                      // (a fixed step the limit cuts every seventh step)
+                                      "writeControl runTime; writeInterval 0.05; adjustTimeStep no; deltaT 0.006;"})
+    {
+        const std::string settings = "startFrom latestTime; startTime 0; endTime 0.3; deltaT 1e-3; maxDeltaT 0.007; " + control;
+        const fs::path whole = makeCase("whole", settings);
+        const auto expected = writesOf(whole);
+        fs::remove_all(whole);
+        ASSERT_GT(expected.size(), 4u) << control;
+        for (long stop = 1; stop < expected.back().second; ++stop)
+        {
+            const fs::path parts = makeCase("parts", settings);
+            auto writes = writesOf(parts, stop);
+            ASSERT_EQ(writes.back().second, stop) << control;
+            // The signal's own time, unless the run wrote there anyway.
+            if (std::find(expected.begin(), expected.end(), writes.back()) == expected.end()) writes.pop_back();
+            const auto rest = writesOf(parts);
+            writes.insert(writes.end(), rest.begin(), rest.end());
+            // Exact: a continued run is the same arithmetic on the same doubles.
+            EXPECT_EQ(writes, expected) << control << " stopped after step " << stop;
+            fs::remove_all(parts);
+        }
+    }
 }
 
 TEST(Time, deltaTGrowsAtMostTwentyPercentPerStep)
@@ -182,6 +215,23 @@ TEST(Time, aBrokenEditDuringARunKeepsTheOldSettings)
     int steps = 1;
     while (time.loop()) ++steps;
     EXPECT_EQ(steps, 5);
+    fs::remove_all(dir);
+}
+
+// An edit that fails after some settings have been read must leave none of them changed: here
+// writeControl timeStep was taken before its writeInterval 0.5 was refused, and the next step's
+// "index % 0" stopped the run with SIGFPE.
+TEST(Time, anEditRefusedHalfWayChangesNothing)
+{
+    const fs::path dir = makeCase("halfEdit", "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeControl runTime; writeInterval 0.2;");
+    Time time(dir);
+    ASSERT_TRUE(time.loop());
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::ofstream(dir / "system" / "controlDict") << "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeControl timeStep; writeInterval 0.5;";
+    const auto writes = writeTimes(time);
+    EXPECT_EQ(time.writeControl(), Time::WriteControl::runTime);
+    ASSERT_EQ(writes.size(), 5u);  // 0.2 ... 1.0, as before the edit
+    EXPECT_NEAR(writes.front(), 0.2, 1e-12);
     fs::remove_all(dir);
 }
 

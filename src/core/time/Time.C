@@ -55,11 +55,11 @@ Time::Time(const fs::path& caseDir)
         const Dictionary d = Dictionary::read(state);
         timeIndex_ = long(d.get<label>("index"));
         value_ = d.get<double>("value");
-        if (adjustTimeStep_)
-        {
-            deltaT_ = d.getChecked<double>("deltaT", positive, "a time step > 0");
-            deltaT0_ = d.getChecked<double>("deltaT0", positive, "a time step > 0");
-        }
+        // The steps the run took on with; a fixed step also keeps what the stability limits
+        // cut it to (a smaller deltaT in controlDict still applies).
+        const double next = d.getChecked<double>("deltaT", positive, "a time step > 0");
+        deltaT_ = adjustTimeStep_ ? next : std::min(requestedDeltaT_, next);
+        deltaT0_ = d.getChecked<double>("deltaT0", positive, "a time step > 0");
     }
     resetWriteIndex();
 }
@@ -73,15 +73,15 @@ void Time::resetWriteIndex()
     {
         case WriteControl::timeStep: writeTimeIndex_ = 0; break;
         case WriteControl::runTime:
-        case WriteControl::adjustableRunTime: writeTimeIndex_ = runTimeWriteIndex(); break;
+        case WriteControl::adjustableRunTime: writeTimeIndex_ = runTimeWriteIndex(deltaT0_); break;
         case WriteControl::clockTime: writeTimeIndex_ = long(std::floor(elapsedClockTime() / writeInterval_)); break;
         case WriteControl::cpuTime: writeTimeIndex_ = long(std::floor(elapsedCpuTime() / writeInterval_)); break;
     }
 }
 
-long Time::runTimeWriteIndex() const
+long Time::runTimeWriteIndex(double stepTaken) const
 {
-    return long(std::floor((value_ + 0.5 * deltaT_) / writeInterval_));
+    return long(std::floor((value_ + 0.5 * stepTaken) / writeInterval_));
 }
 
 void Time::writeState(const fs::path& timeDir) const
@@ -104,7 +104,7 @@ void Time::readSettings(const Dictionary& d)
                        "writeCompression", "timeFormat", "timePrecision", "runTimeModifiable", "functions", "libs",
                        "graphFormat", "maxAlphaCo", "DebugSwitches", "InfoSwitches", "OptimisationSwitches"});
     endTime_ = d.get<double>("endTime");
-    deltaT_ = d.getChecked<double>("deltaT", positive, "a time step > 0");
+    deltaT_ = requestedDeltaT_ = d.getChecked<double>("deltaT", positive, "a time step > 0");
     writeControl_ = selectNamedOrDefault<WriteControl>(d, "writeControl",
         {{"timeStep", WriteControl::timeStep}, {"runTime", WriteControl::runTime},
          {"adjustableRunTime", WriteControl::adjustableRunTime}, {"adjustable", WriteControl::adjustableRunTime},
@@ -163,12 +163,16 @@ bool Time::readIfModified()
     const auto stamp = fs::last_write_time(controlDictPath_, ec);
     if (ec || stamp == controlDictTime_) return false;
     controlDictTime_ = stamp;
+    // A broken edit may fail half-way through the settings: all of them are then restored.
+    const Time previous = *this;
     try
     {
         Dictionary fresh = Dictionary::read(controlDictPath_);
         const double oldDeltaT = deltaT_;
         readSettings(fresh);
-        if (adjustTimeStep_) deltaT_ = oldDeltaT;  // the solver keeps control of the step
+        // The solver keeps control of an adjustable step; a fixed one takes the new deltaT within
+        // the last stable step the solver proposed.
+        deltaT_ = adjustTimeStep_ ? oldDeltaT : std::min(requestedDeltaT_, lastStableDeltaT_);
         resetWriteIndex();  // a new writeControl or writeInterval counts from now
         controlDict_ = std::move(fresh);
         std::cout << "Re-reading object controlDict from file " << controlDictPath_.string() << '\n';
@@ -177,6 +181,8 @@ bool Time::readIfModified()
     catch (const FatalError& e)
     {
         // A typo in a running case must not kill hours of work: keep the previous settings.
+        *this = previous;
+        controlDictTime_ = stamp;
         warning(std::string(e.what()) + "\n    keeping the previous controlDict settings");
         return false;
     }
@@ -218,7 +224,7 @@ void Time::advance()
         case WriteControl::runTime:
         case WriteControl::adjustableRunTime:
         {
-            const long index = runTimeWriteIndex();
+            const long index = runTimeWriteIndex(deltaT_);
             if (index > writeTimeIndex_)
             {
                 writeTime_ = true;
@@ -256,10 +262,11 @@ void Time::setDeltaT(double stableDeltaT)
     if (!(stableDeltaT > 0) || !std::isfinite(stableDeltaT))
         throw FatalError("time step " + std::to_string(stableDeltaT) + " proposed at t = " + timeName()
                          + " is not a positive finite number");
+    lastStableDeltaT_ = stableDeltaT;
     if (adjustTimeStep_)
         deltaT_ = std::min({stableDeltaT, 1.2 * deltaT_, maxDeltaT_});
     else
-        deltaT_ = std::min(deltaT_, stableDeltaT);
+        deltaT_ = std::min(requestedDeltaT_, stableDeltaT);
     adjustToWriteTimes();
 }
 

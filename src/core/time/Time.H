@@ -10,6 +10,7 @@
 #include <deque>
 #include <filesystem>
 #include <iosfwd>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -61,7 +62,8 @@ public:
     void writeAndStop();
 
     // Proposes the stable step; with adjustTimeStep it is limited by maxDeltaT and a growth of
-    // 1.2 per step, and trimmed to land on write times (adjustableRunTime) and on endTime.
+    // 1.2 per step, and trimmed to land on write times (adjustableRunTime) and on endTime; without,
+    // the step is controlDict's deltaT or the stable step if that is smaller.
     void setDeltaT(double stableDeltaT);
 
     // <timeDir>/uniform/time: value, index and the current and previous steps, read back on
@@ -87,8 +89,8 @@ private:
     void readSettings(const Dictionary& dict);
     void adjustToWriteTimes();
     void resetWriteIndex();
-    // The number of runTime write intervals from t = 0 to this time (half a step counts as there).
-    long runTimeWriteIndex() const;
+    // The number of runTime write intervals from t = 0 to this time (within half the step taken).
+    long runTimeWriteIndex(double stepTaken) const;
 
     std::filesystem::path caseDir_;
     std::filesystem::path controlDictPath_;
@@ -100,6 +102,9 @@ private:
     WriteControl writeControl_ = WriteControl::timeStep;
     WriteFormat writeFormat_ = WriteFormat::ascii;
     double startTime_ = 0, endTime_ = 0, deltaT_ = 0, deltaT0_ = 0, maxCo_ = 0.2, maxDeltaT_ = 0;
+    // controlDict's deltaT, and the last stable step the solver proposed: a fixed step is the
+    // smaller of the two at every step.
+    double requestedDeltaT_ = 0, lastStableDeltaT_ = std::numeric_limits<double>::max();
     double writeInterval_ = 1;
     bool adjustTimeStep_ = false, runTimeModifiable_ = true;
     int writePrecision_ = 6, timePrecision_ = 6, purgeWrite_ = 0;
