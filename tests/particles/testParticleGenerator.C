@@ -142,6 +142,21 @@ TEST(ParticleGenerator, openTopAndHydrostaticPressure)
     EXPECT_NEAR(water.field<scalar>("mass")[0], 1000 * dx * dx, 1e-15);
 }
 
+// The water set records the spacing of a square lattice of its particles' volume: the one the
+// solver's kernel sums assume (a hexagonal lattice of spacing s holds sqrt(3)/2 s^2 a particle).
+// Water made on two lattices records none and leaves it to the solver.
+TEST(ParticleGenerator, theWaterRecordsItsLatticeSpacing)
+{
+    auto square = generate<2>("water { kind fluid; density 1000; geometry { type box; min (0 0); max (0.1 0.1); } }");
+    EXPECT_NEAR(setNamed(square, "water").spacing(), dx, 1e-17);
+    auto hexagonal = generate<2>("water { kind fluid; lattice hexagonal; density 1000; geometry { type box; min (0 0); max (0.1 0.1); } }");
+    EXPECT_NEAR(setNamed(hexagonal, "water").spacing(), dx * std::sqrt(std::sqrt(3.0) / 2), 1e-17);
+    auto both = generate<2>(R"d(
+        low  { kind fluid; set water; density 1000; geometry { type box; min (0 0); max (0.1 0.1); } }
+        high { kind fluid; set water; lattice hexagonal; density 1000; geometry { type box; min (0 0.1); max (0.1 0.2); } } )d");
+    EXPECT_EQ(setNamed(both, "water").spacing(), 0.0);
+}
+
 TEST(ParticleGenerator, laterRegionsCarveEarlierOnes)
 {
     // A gate (a solid wall block) carves the water; grains keep the water (it flows through them).

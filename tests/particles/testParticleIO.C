@@ -219,3 +219,20 @@ TEST(ParticleIO, resumeFillsTheStartTimeMissingFromTheSeries)
     EXPECT_EQ(fs::last_write_time(dir / "VTK" / "water_7.vtp"), stamp);
     fs::remove_all(dir);
 }
+
+// A time directory's subdirectories are its sets: one without setProperties is refused (skipping
+// it ran a case on without its water), but what an interrupted rewrite of a set leaves
+// (<set>.tmp, <set>.old) is passed over.
+TEST(ParticleIO, aSetWithoutSetPropertiesIsRefusedButLeftoversArePassedOver)
+{
+    const fs::path dir = scratchDirectory("setDirs");
+    writeParticleSet(randomSet<2>(20), dir / "water", "0/water", StreamFormat::ascii);
+    fs::create_directories(dir / "uniform");
+    fs::create_directories(dir / "water.tmp");
+    fs::create_directories(dir / "water.old");
+    EXPECT_EQ(readTimeDirectory<2>(dir).size(), 1u);
+    fs::create_directories(dir / "beads");
+    const std::string e = errorOf([&] { readTimeDirectory<2>(dir); });
+    EXPECT_NE(e.find("beads/setProperties: not found"), std::string::npos) << e;
+    fs::remove_all(dir);
+}

@@ -191,6 +191,13 @@ TEST(Shapes, brokenStlFilesAreRefused)
     e = errorOf([&] { shape<3>("type stl; file \"short.stl\";", dir); });
     EXPECT_NE(e.find("short.stl: a binary STL announcing 100000000 triangles needs 5000000084 bytes but the file has 184"),
               std::string::npos) << e;
+    // Exactly 5% non-text bytes: VTK reads it as binary, so the check must too.
+    {
+        std::ofstream out(dir / "constant" / "triSurface" / "edge.stl", std::ios::binary);
+        out << std::string(80, 'a') << std::string("\xff\xff\xff\x0f", 4) << std::string(15, 'a') << '\0';
+    }
+    e = errorOf([&] { shape<3>("type stl; file \"edge.stl\";", dir); });
+    EXPECT_NE(e.find("a binary STL announcing 268435455 triangles"), std::string::npos) << e;
     std::ofstream(dir / "constant" / "triSurface" / "junk.stl") << "this is not an STL file\n";
     e = errorOf([&] { shape<3>("type stl; file \"junk.stl\";", dir); });
     EXPECT_NE(e.find("junk.stl: holds no triangles"), std::string::npos) << e;

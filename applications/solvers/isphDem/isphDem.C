@@ -202,20 +202,24 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
 
     // Water alone can only lose mechanical energy: not with grains or inlets (they bring their
     // own), a mean pressure gradient (it drives the flow) or a periodic domain (water that wraps
-    // round along gravity changes its potential energy by a jump).
+    // round along gravity changes its potential energy by a jump). Without gravity the scale
+    // would be the kinetic energy alone, which a restart after an impact finds nearly spent.
     std::unique_ptr<EnergyGuard> energyGuard;
     const double datum = isph ? isph->lowestHeight() : 0.0;
-    if (isph && !dem && inlets.empty() && !isphSettings.periodicDomain && isphSettings.meanPressureGradient.isZero())
+    if (isph && !dem && inlets.empty() && !isphSettings.periodicDomain && isphSettings.meanPressureGradient.isZero()
+        && !isphSettings.gravity.isZero())
     {
         const double start = isph->mechanicalEnergy(datum);  // all of it could be released
         energyGuard = std::make_unique<EnergyGuard>(start, start);
     }
     std::cout << "Starting time loop\n\n";
     bool warnedStep = false;
-    const double initialDeltaT = time.deltaT();
+    // The step the case asks for (a restart's first step has grown from it).
+    const double initialDeltaT = time.controlDict().get<double>("deltaT");
     // A blow-up (NonFiniteState) leaves the offending particles in VTK/<set>_error.vtp, at their
     // positions before the failed step; the times written before stay as they were.
     std::string lastWritten = time.timeName();
+    const long startIndex = time.timeIndex();
     try
     {
         while (time.loop())
@@ -332,7 +336,9 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
         std::cout << "Open boundaries: " << inlets.massIn() << " kg in, " << outlets.massOut() << " kg out, "
                   << std::accumulate(m.begin(), m.end(), 0.0) << " kg held (with the inlets' buffers)\n";
     }
-    if (stopSignal) std::cout << "Stopped by signal " << stopSignal << " after writing time " << time.timeName() << '\n';
+    if (stopSignal && lastWritten == time.timeName() && time.timeIndex() > startIndex)
+        std::cout << "Stopped by signal " << stopSignal << " after writing time " << time.timeName() << '\n';
+    else if (stopSignal) std::cout << "Stopped by signal " << stopSignal << " before taking a step\n";
 }
 
 }  // namespace

@@ -157,6 +157,10 @@ void ParticleGenerator<Dim>::makeFluid(const Dictionary& region, const Shape<Dim
     ParticleSet<Dim>& set = setFor(s.set, ParticleKind::fluid, region);
     const std::size_t first = set.append(points.size());
     const double mass = rho * latticeCellVolume<Dim>(spacing_, lattice);
+    // The spacing the solver's kernel sums assume is that of a square lattice of the same particle
+    // volume (0.93 s for a hexagonal one); a set made on two lattices leaves it to the solver.
+    const double equivalent = std::pow(latticeCellVolume<Dim>(spacing_, lattice), 1.0 / Dim);
+    set.setSpacing(first == 0 || set.spacing() == equivalent ? equivalent : 0.0);
     double level = 0;
     const bool hydrostatic = region.found("hydrostatic");
     const double g = gravity_.norm();

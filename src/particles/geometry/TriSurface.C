@@ -64,9 +64,11 @@ fs::path surfaceFile(const Dictionary& dict, const fs::path& caseDir)
 
 namespace
 {
-// VTK takes a file whose first 256 bytes are more than 5% non-text for binary STL and allocates
-// the triangles its header announces before reading them: a damaged file asked for 6 GB (found
-// by tests/fuzz). A binary file must hold the triangles it announces (84 + 50 n bytes).
+// VTK takes a file whose first 256 bytes are 5% or more non-text (kwsys DetectFileType: text is
+// 0x20-0x7F, tab, CR, LF) for binary STL and allocates the triangles its header announces before
+// reading them: a damaged file asked for 6 GB (found by tests/fuzz). A binary file must hold the
+// triangles it announces (84 + 50 n bytes); a count VTK reads as negative (2^31 and more) makes
+// VTK count the triangles from the file's size instead, so it passes.
 void refuseShortBinaryStl(const fs::path& file)
 {
     std::ifstream in(file, std::ios::binary);
@@ -77,14 +79,14 @@ void refuseShortBinaryStl(const fs::path& file)
     for (std::streamsize i = 0; i < n; ++i)
     {
         const unsigned char c = static_cast<unsigned char>(head[i]);
-        if ((c < 32 || c > 126) && c != '\n' && c != '\r' && c != '\t') ++binary;
+        if ((c < 32 || c > 127) && c != '\n' && c != '\r' && c != '\t') ++binary;
     }
-    if (20 * binary <= n) return;  // text: VTK's ascii reader reads what is there
+    if (20 * binary < n) return;  // text: VTK's ascii reader reads what is there
     const auto size = fs::file_size(file);
     std::uint32_t count = 0;
     if (n >= 84) std::memcpy(&count, head + 80, sizeof count);
     const std::uintmax_t needed = 84 + 50 * std::uintmax_t(count);
-    if (n < 84 || size < needed)
+    if (n < 84 || (count < (1u << 31) && size < needed))
         throw FatalError(file.string(), 0, "a binary STL announcing " + std::to_string(count) + " triangles needs "
                                                + std::to_string(needed) + " bytes but the file has " + std::to_string(size)
                                                + " (truncated, or not an STL file?)");

@@ -261,10 +261,12 @@ void writeTimeDirectory(const fs::path& timeDir, const std::function<void(const 
 namespace
 {
 // Every directory of a time but uniform/ is a particle set: one without setProperties is damaged,
-// and skipping it would run on without that set (and write times without it).
+// and skipping it would run on without that set (and write times without it). <set>.tmp and
+// <set>.old are what an interrupted rewrite of a set (setPorosity) leaves: the next one removes them.
 bool isParticleSetDirectory(const fs::directory_entry& item)
 {
-    if (!item.is_directory() || item.path().filename() == "uniform") return false;
+    const fs::path name = item.path().filename();
+    if (!item.is_directory() || name == "uniform" || name.extension() == ".tmp" || name.extension() == ".old") return false;
     if (!fs::exists(item.path() / "setProperties"))
         throw FatalError((item.path() / "setProperties").string(), 0,
                          "not found: every particle set directory holds its setProperties (kind, size, fields)");
