@@ -197,14 +197,19 @@ const Dictionary& Dictionary::subDict(const std::string& key) const
     const Entry* e = find(key);
     if (!e)
     {
-        const std::string hint = closestMatch(key, keys());
-        const Entry* near = hint.empty() ? nullptr : find(hint);
+        const Entry* near = misspeltAs(key);
         throw FatalError(near ? near->file : file_, near ? near->line : line_,
                          where(key) + ": sub-dictionary not found (expected '" + key + " { ... }'"
-                             + (hint.empty() ? ")" : "; found '" + hint + "': misspelt?)"));
+                             + (near ? "; found '" + near->keyword() + "': misspelt?)" : ")"));
     }
     if (!e->isDict()) throw FatalError(e->file, e->line, where(key) + ": expected a sub-dictionary '{ ... }', found a value");
     return e->dict();
+}
+
+const Entry* Dictionary::misspeltAs(const std::string& key) const
+{
+    const std::string hint = closestMatch(key, keys());
+    return hint.empty() ? nullptr : find(hint);
 }
 
 std::vector<std::string> Dictionary::keys() const
@@ -219,10 +224,9 @@ ValueReader Dictionary::reader(const std::string& key) const
     const Entry* e = find(key);
     if (!e)
     {
-        const std::string hint = closestMatch(key, keys());
-        const Entry* near = hint.empty() ? nullptr : find(hint);
+        const Entry* near = misspeltAs(key);
         throw FatalError(near ? near->file : file_, near ? near->line : 0,
-                         where(key) + " is missing" + (hint.empty() ? "" : " (found '" + hint + "': misspelt?)"));
+                         where(key) + " is missing" + (near ? " (found '" + near->keyword() + "': misspelt?)" : ""));
     }
     if (e->isDict()) throw FatalError(e->file, e->line, where(key) + ": expected a value, found a sub-dictionary");
     return ValueReader(e->tokens(), e->file, e->line, where(key));

@@ -86,6 +86,8 @@ public:
 
 private:
     void reparentChildren();
+    // The entry whose keyword `key` is plausibly a misspelling of (its line goes in the error), or null.
+    const Entry* misspeltAs(const std::string& key) const;
 
     std::string name_;
     std::string file_;
