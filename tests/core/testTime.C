@@ -44,6 +44,13 @@ std::vector<double> writeTimes(Time& time, double proposed = 0)
     return writes;
 }
 
+// A user's edit of controlDict during the run (the file time must change, so after a pause).
+void editControlDict(const fs::path& dir, const std::string& text)
+{
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::ofstream(dir / "system" / "controlDict") << text;
+}
+
 }  // namespace
 
 TEST(Time, startFrom)
@@ -191,10 +198,7 @@ TEST(Time, stopAtWriteNowThroughRunTimeModification)
     {
         if (time.timeIndex() == 3)
         {
-            // A user edits controlDict while the run goes on; the file time must change.
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            std::ofstream(dir / "system" / "controlDict")
-                << "startFrom startTime; startTime 0; endTime 100; deltaT 1; writeControl timeStep; writeInterval 1000; stopAt writeNow;";
+            editControlDict(dir, "startFrom startTime; startTime 0; endTime 100; deltaT 1; writeControl timeStep; writeInterval 1000; stopAt writeNow;");
         }
         if (time.writeTime()) writes.push_back(time.value());
     }
@@ -210,8 +214,7 @@ TEST(Time, aBrokenEditDuringARunKeepsTheOldSettings)
     const fs::path dir = makeCase("brokenEdit", "startFrom startTime; startTime 0; endTime 5; deltaT 1; writeInterval 1;");
     Time time(dir);
     ASSERT_TRUE(time.loop());
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    std::ofstream(dir / "system" / "controlDict") << "endTime oops; deltaT 1; writeInterval 1;";
+    editControlDict(dir, "endTime oops; deltaT 1; writeInterval 1;");
     int steps = 1;
     while (time.loop()) ++steps;
     EXPECT_EQ(steps, 5);
@@ -226,8 +229,7 @@ TEST(Time, anEditRefusedHalfWayChangesNothing)
     const fs::path dir = makeCase("halfEdit", "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeControl runTime; writeInterval 0.2;");
     Time time(dir);
     ASSERT_TRUE(time.loop());
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    std::ofstream(dir / "system" / "controlDict") << "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeControl timeStep; writeInterval 0.5;";
+    editControlDict(dir, "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeControl timeStep; writeInterval 0.5;");
     const auto writes = writeTimes(time);
     EXPECT_EQ(time.writeControl(), Time::WriteControl::runTime);
     ASSERT_EQ(writes.size(), 5u);  // 0.2 ... 1.0, as before the edit
