@@ -4,10 +4,15 @@ postProcessing/porousDamBreak/rms.csv. Bound: mean RMS over t > 0 below 0.015 m 
 reservoir) and no single time above 0.025 m. Measured 0.0088 m (van Gent) at 10 mm; a solver that
 loses the water that enters the dam (each particle carrying eps rho V0 wherever it is, as before
 this bound) measured 0.023 m, so the bound catches mass loss in the porous zone."""
+import os
 import sys
 from pathlib import Path
 
 import numpy as np
+
+project = Path(os.environ.get("SPHDEM_PROJECT_DIR", Path(__file__).resolve().parents[2]))
+sys.path.insert(0, str(project / "utilities" / "postProcessing"))
+import sphdemPost  # noqa: E402
 
 case = Path(sys.argv[1])
 table = case / "postProcessing" / "porousDamBreak" / "rms.csv"
@@ -19,6 +24,8 @@ failures = []
 for k, name in enumerate(names):
     rms = values[t > 0, k + 1]
     print(f"{name}: mean RMS {rms.mean():.4f} m, largest {rms.max():.4f} m over {len(rms)} times")
+    sphdemPost.record(case, f"mean RMS {name.removeprefix('rms_')}", rms.mean(), 0.015, "m")
+    sphdemPost.record(case, f"largest RMS {name.removeprefix('rms_')}", rms.max(), 0.025, "m")
     if not (rms.mean() < 0.015 and rms.max() < 0.025):
         failures.append(name)
 assert len(names) == 2, f"expected two closures in {table}, found {names}"

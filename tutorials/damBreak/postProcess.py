@@ -77,6 +77,14 @@ right.plot(residual[:, 0], residual[:, 1], "ko", ms=4, label="Martin & Moyce 195
 right.set_xlabel("tau = t sqrt(g/a)"); right.set_ylabel("H = h/(2a)"); right.legend()
 fig.tight_layout(); fig.savefig(out / "damBreak.png", dpi=100)
 
+rms = lambda e: np.sqrt(np.mean(e ** 2))
+sphdemPost.record(case, "front max shifted", shifted.max(), 0.05, "relative")
+sphdemPost.record(case, "front rms shifted", rms(shifted), None, "relative")
+sphdemPost.record(case, "front max unshifted", unshifted.max(), None, "relative")
+sphdemPost.record(case, "front rms unshifted", rms(unshifted), None, "relative")
+sphdemPost.record(case, "best shift dT", best, None, "T")
+sphdemPost.record(case, "residual height rms", rms(heightError), None, "relative")
+sphdemPost.record(case, "volume change", volumeChange, 0.01, "relative")
 if "--check" in sys.argv:
     failures = []
     if shifted.max() > 0.05: failures.append(f"shifted front error {100 * shifted.max():.1f}% > 5%")

@@ -138,6 +138,8 @@ for name, (run_dx, run_rows, _frames, n_water, n_beads, steps, wall) in results.
           f"airborne max {int(run_rows[:, 4].max())}")
 sphdemPost.write_csv(out / "convergence.csv", "spacing,water,beads,steps,wallTime,waterFrontDiff,beadFrontDiff",
                      [np.array(c) for c in zip(*table)], "sphdem gateCollapse: cost and front differences [m] to the finest run")
+sphdemPost.record(case, "airborne beads above the water", rows[:, 4].max() / results["base"][4], 0.01, "relative")
+sphdemPost.record(case, "beads above the water", rows[:, 3].max() / results["base"][4], None, "relative")
 print("base run: t [s]   water front [m]   bead front [m]   beads above water   airborne")
 for r in rows:
     print(f"{r[0]:5.2f}   {r[1]:15.3f}   {r[2]:14.3f}   {int(r[3]):17d}   {int(r[4]):8d}")

@@ -40,7 +40,8 @@ def height_law(a):
     return (a, "a") if a < 1.15 else (a ** 0.4, "a^(2/5)")
 
 
-d_max = 0.0035  # [m] the largest diameter of system/createParticlesDict's distribution
+# [m] the largest diameter of system/createParticlesDict's distribution
+d_max = float(sphdemPost.entry(here / "system" / "createParticlesDict", "regions/column/distribution/max"))
 
 
 rows = []

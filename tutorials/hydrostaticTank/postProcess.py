@@ -27,7 +27,8 @@ import numpy as np
 import sphdemPost
 
 case = Path(sys.argv[1]) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else Path(__file__).parent
-rho, g, H, dx = 1000.0, 9.81, 0.1, 0.0025
+rho, g, H = 1000.0, 9.81, 0.1
+dx = sphdemPost.spacing(case, "water")
 t, water = sphdemPost.latest(case, "water")
 y, p, U = water["position"][:, 1], water["p"], water["U"]
 exact = rho * g * (H - y)
@@ -72,12 +73,16 @@ print(f"  function objects (t >= 0.5 s): gauges {', '.join(f'{x:.5f}' for x in g
       f"probes off rho g (h - y) by {100 * probe_error:.2f}% of rho g H, right wall {100 * wall_force:+.2f}% of 1/2 rho g h^2, "
       f"walls' vertical force {100 * floor_force:+.2f}% of the weight")
 
+# name, value, bound, unit (relative: of rho g H, sqrt(g H), 1/2 rho g h^2, the weight)
+measures = [("pressure L2", l2, 0.02, "relative"), ("surface drift", drift, 0.5, "dx"),
+            ("velocity", speed, 0.01 if gradient == "corrected" else 0.05, "relative"),
+            ("gauges", np.max(np.abs(gauges - H)) / dx, 0.5, "dx"), ("probes", probe_error, 0.02, "relative"),
+            ("side-wall force", abs(wall_force), 0.05 if gradient == "conservative" else 0.10, "relative"),
+            ("walls' weight", abs(floor_force), 0.02 if gradient == "conservative" else 0.10, "relative")]
+for name, value, bound, unit in measures:
+    sphdemPost.record(case, f"{name} ({gradient})", value, bound, unit)
 if "--check" in sys.argv:
-    failures = [name for name, value, bound in [("pressure L2", l2, 0.02), ("surface drift", drift, 0.5), ("velocity", speed, 0.01 if gradient == "corrected" else 0.05),
-                                                ("gauges", np.max(np.abs(gauges - H)) / dx, 0.5), ("probes", probe_error, 0.02),
-                                                ("side-wall force", abs(wall_force), 0.05 if gradient == "conservative" else 0.10),
-                                                ("walls' weight", abs(floor_force), 0.02 if gradient == "conservative" else 0.10)]
-                if not value < bound]
+    failures = [name for name, value, bound, _ in measures if not value < bound]
     if not np.all(np.isnan(probes[3])):
         failures.append("the probe above the water is not nan")
     if failures:

@@ -7,6 +7,8 @@ function objects' files postProcessing/<name>/<startTime>/<name>.dat.
         x, p = data["position"], data["p"]
     front = sphdemPost.function_object("case", "waterFront")  # {"Time": ..., "front": ..., "max": ...}
     mass = sphdemPost.open_boundaries("case")  # {"sea": array of (t, total kg in), "farEnd": ...}
+    dx = sphdemPost.spacing("case", "water")  # the lattice spacing the set was made with
+    sphdemPost.record("case", "front error", 0.031, bound=0.05)  # for tests/validation/Allrun
 """
 import re
 from pathlib import Path
@@ -87,3 +89,45 @@ def write_csv(path, header, columns, source):
     with open(path, "w") as f:
         f.write(f"# {source}\n{header}\n")
         np.savetxt(f, rows, delimiter=",", fmt="%.6g")
+
+
+def spacing(case, particle_set):
+    """The lattice spacing [m] a set was made with (the entry createParticles writes in
+    0/<set>/setProperties), so that a check holds at any resolution."""
+    text = (Path(case) / "0" / particle_set / "setProperties").read_text()
+    found = re.search(r"^spacing\s+(\S+);", text, re.MULTILINE)
+    if not found:
+        raise ValueError(f"{case}/0/{particle_set}/setProperties: no 'spacing' entry")
+    return float(found.group(1))
+
+
+def entry(dictionary, name):
+    """The value of an entry (a/b/c for sub-dictionaries) of a case's dictionary, as text, read
+    by the project's own parser (sphdemDictionary -value), macros expanded."""
+    import subprocess
+    project = Path(__file__).resolve().parents[2]
+    return subprocess.run([str(project / "platforms" / "bin" / "sphdemDictionary"), str(dictionary), "-entry", name, "-value"],
+                          check=True, capture_output=True, text=True).stdout.strip()
+
+
+def record(case, quantity, value, bound=None, unit=""):
+    """Records one measured error (and the bound a check holds it to, if any) in
+    <case>/postProcessing/validation.csv, the table tests/validation/Allrun collects into its
+    report: every number of the report comes from the script that measured it. A quantity
+    measured again (a script run twice) replaces its row."""
+    path = Path(case) / "postProcessing" / "validation.csv"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    rows = [line for line in path.read_text().splitlines()[2:] if line.split(",")[0] != quantity] if path.exists() else []
+    rows.append(f"{quantity},{value:.6g},{'' if bound is None else f'{bound:.6g}'},{unit}")
+    path.write_text("# sphdem validation measures: quantity, value, bound (empty: reported only), unit\n"
+                    "quantity,value,bound,unit\n" + "\n".join(rows) + "\n")
+
+
+def recorded(case):
+    """The rows record() wrote in a case and its sub-cases: (quantity, value, bound or None, unit)."""
+    rows = []
+    for path in sorted(Path(case).glob("**/postProcessing/validation.csv")):
+        for line in path.read_text().splitlines()[2:]:
+            quantity, value, bound, unit = line.split(",")
+            rows.append((quantity, float(value), float(bound) if bound else None, unit))
+    return rows

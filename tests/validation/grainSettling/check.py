@@ -68,11 +68,15 @@ for run, law in (("Stokes.oneWay", "Stokes"), ("DiFelice.oneWay", "DiFelice"), (
     rms = np.sqrt(np.mean((v - reference) ** 2)) / vt_ref
     terminal[run] = vt
     print(f"{run:18s} {1e3 * vt:15.4f} {1e3 * vt_ref:15.4f} {100 * error:7.2f}% {100 * rms:11.2f}%")
+    bound = 0.03 if run.endswith("oneWay") else None
+    sphdemPost.record(case, f"terminal velocity {run}", abs(error), bound, "relative")
+    sphdemPost.record(case, f"history rms {run}", rms, bound, "relative")
     if run.endswith("oneWay") and (abs(error) > 0.03 or rms > 0.03):
         print(f"FAILED: {run} off the ODE by more than 3%")
         failed = True
 ratio = terminal["DiFelice.twoWay"] / terminal["DiFelice.oneWay"]
 print(f"two-way / one-way terminal velocity: {ratio:.3f} (the water dragged along by the grain's own reaction)")
+sphdemPost.record(case, "two-way / one-way terminal velocity", ratio, 1.5, "")
 if not 1.0 <= ratio <= 1.5:
     print("FAILED: two-way settling outside [1, 1.5] of one-way")
     failed = True

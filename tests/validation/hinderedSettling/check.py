@@ -66,6 +66,7 @@ for eps in (0.9, 0.8, 0.7):
     v, ref = np.mean(samples), predicted(eps)
     speeds.append(v)
     print(f"{eps:5.2f} {v:15.4f} {ref:16.4f} {100 * (v / ref - 1):7.1f}%")
+    sphdemPost.record(case, f"settling speed eps {eps}", abs(v / ref - 1), 0.20, "relative")
     if abs(v / ref - 1) > 0.20:
         print(f"FAILED: eps {eps} settles off the prediction by more than 20%")
         failed = True
@@ -73,6 +74,7 @@ for eps in (0.9, 0.8, 0.7):
 for k, eps in ((1, 0.8), (2, 0.7)):
     measured, law = speeds[k] / speeds[0], predictions[k] / predictions[0]
     print(f"v({eps}) / v(0.9): {measured:.3f}, the law's {law:.3f} ({100 * (measured / law - 1):+.1f}%)")
+    sphdemPost.record(case, f"speed ratio eps {eps} / 0.9", abs(measured / law - 1), 0.07, "relative")
     if abs(measured / law - 1) > 0.07:
         print(f"FAILED: the settling speed at eps {eps} does not fall with eps as the law says (bound 7%)")
         failed = True

@@ -21,7 +21,8 @@ sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import sphdemPost  # noqa: E402
 
 case = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
-rho, U, H, dx, t0 = 1000.0, 1.5, 0.05, 0.005, 0.75
+rho, U, H, t0 = 1000.0, 1.5, 0.05, 0.75
+dx = sphdemPost.spacing(case, "water")
 q = U * H
 
 # Mass in and out against time, from the log's running totals.
@@ -60,6 +61,10 @@ balance = (last["mass"][last["inlet"] == 0].sum() + outflow[-1][1] - inflow[-1][
 print("discharge against U H = %.4f m^2/s (t >= %g s): " % (q, t0) + ", ".join(f"{k} {100 * v:+.2f}%" for k, v in errors.items()))
 print("depth: " + ", ".join(f"{d:.5f}" for d in depth) + f" m (H = {H} m; at most {np.max(np.abs(depth - H)) / dx:.3f} spacings off)")
 print(f"held + out - in - initial = {balance:.2e} of the initial")
+for k, v in errors.items():
+    sphdemPost.record(case, f"discharge {k}", abs(v), 0.02, "relative")
+sphdemPost.record(case, "depth", np.max(np.abs(depth - H)) / dx, 0.25, "dx")
+sphdemPost.record(case, "mass balance", abs(balance), 1e-5, "relative")
 failures = [k for k, v in errors.items() if abs(v) > 0.02]
 if np.max(np.abs(depth - H)) > 0.25 * dx:
     failures.append("depth")

@@ -39,8 +39,9 @@ sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import sphdemPost  # noqa: E402
 
 rho, nu, g, d, rho_s = 1000.0, 1e-6, 9.81, 2.7e-3, 2500.0
-width, hc, dx = 0.06, 3 * 2.7e-3, 3e-3  # the water's width between the walls (createParticlesDict)
+width, hc = 0.06, 3 * 2.7e-3  # the water's width between the walls (createParticlesDict)
 case = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
+dx = sphdemPost.spacing(case / "held", "water")
 
 
 def domain_entry(run, key):
@@ -92,12 +93,14 @@ if drift > 0.05:
     print("FAILED: the held flow is not steady")
     failed = True
 for reading, value, bound in (("taps", taps, 0.05), ("momentum", momentum, 0.05), ("interior slope", measured, 0.10)):
+    sphdemPost.record(case, f"Ergun gradient from the {reading}", abs(value / ergun - 1), bound, "relative")
     if abs(value / ergun - 1) > bound:
         print(f"FAILED: the frictional gradient from the {reading} is off Ergun's by more than {100 * bound:.0f}%")
         failed = True
 for run, must_lift in (("held", False), ("lifted", True)):
     history = held_history if run == "held" else bed_centre(run)
     rise = (history[-1][1] - history[0][1]) / d
+    sphdemPost.record(case, f"{run} bed rise", rise, None, "d")
     print(f"{run}: bed centre moved {rise:+.3f} d by t = {history[-1][0]:.3f} s")
     if must_lift and rise < 1:
         print(f"FAILED: the {run} bed did not lift")

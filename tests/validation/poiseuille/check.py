@@ -24,4 +24,6 @@ error = max(abs(u - F / (2 * nu) * yk * (L - yk)) for yk, u in profile) / umax
 scatter = np.max(np.abs(ux - exact)) / umax
 print(f"Poiseuille at t = {t:g} s, {len(profile)} layers: profile error {100 * error:.2f}% of u_max = {umax:g} m/s; "
       f"single particles scatter up to {100 * scatter:.1f}%")
+sphdemPost.record(case, "profile", error, 0.02, "relative")
+sphdemPost.record(case, "single-particle scatter", scatter, None, "relative")
 sys.exit(0 if error < 0.02 else "Poiseuille profile off by more than 2%")

@@ -21,11 +21,14 @@ for name, zone in [("bed", y < 0.04), ("clear water", (y > 0.06) & (y < 0.09))]:
     error = slope / (-rho * g) - 1
     print(f"{name}: {zone.sum()} particles, porosity {eps[zone].mean():.3f}, dp/dy = {slope:.1f} Pa/m "
           f"({100 * error:+.2f}% of -rho g)")
+    sphdemPost.record(case, f"pressure gradient {name}", abs(error), 0.02, "relative")
     if abs(error) > 0.02:
         failures.append(f"{name} pressure gradient off by {100 * error:.2f}%")
 l2 = np.sqrt(np.mean((p - rho * g * (H - y)) ** 2)) / (rho * g * H)
 speed = np.max(np.linalg.norm(U, axis=1)) / np.sqrt(g * H)
 print(f"t = {t:g} s: pressure L2 error {100 * l2:.3f}% of rho g H, max |U| {100 * speed:.4f}% of sqrt(g H)")
+sphdemPost.record(case, "pressure L2", l2, 0.02, "relative")
+sphdemPost.record(case, "velocity", speed, 0.005, "relative")
 if l2 > 0.02:
     failures.append("pressure L2 error")
 if speed > 0.005:

@@ -22,7 +22,8 @@ sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import sphdemPost  # noqa: E402
 
 case = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
-rho, g, H, P, dx, t0 = 1000.0, 9.81, 0.2, 0.1, 0.01, 2.0
+rho, g, H, P, t0 = 1000.0, 9.81, 0.2, 0.1, 2.0
+dx = sphdemPost.spacing(case, "water")
 
 totals = sphdemPost.open_boundaries(case)
 if "sea" not in totals or "fallen" not in totals:
@@ -47,6 +48,10 @@ cd = q / q_critical
 print(f"t >= {t0:g} s: inflow {q_in:.5f}, outflow {q_out:.5f} m^2/s ({100 * (q_out / q_in - 1):+.2f}%); "
       f"level beside the inlet {y:.5f} m ({(y - H) / dx:+.2f} spacings), before the weir {levels[1]:.5f} m, on the crest {levels[2]:.5f} m; "
       f"discharge coefficient q / q_critical = {q:.5f} / {q_critical:.5f} = {cd:.3f}")
+sphdemPost.record(case, "outflow against inflow", abs(q_out / q_in - 1), 0.02, "relative")
+sphdemPost.record(case, "level beside the inlet", abs(y - H) / dx, 0.5, "dx")
+# The band 0.80-1.0 as a distance from its middle, 0.9 +- 0.1.
+sphdemPost.record(case, "discharge coefficient off 0.9", abs(cd - 0.9), 0.1, "")
 failures = []
 if abs(q_out / q_in - 1) > 0.02:
     failures.append("inflow and outflow differ")
