@@ -9,6 +9,7 @@ function objects' files postProcessing/<name>/<startTime>/<name>.dat.
     mass = sphdemPost.open_boundaries("case")  # {"sea": array of (t, total kg in), "farEnd": ...}
     dx = sphdemPost.spacing("case", "water")  # the lattice spacing the set was made with
     sphdemPost.record("case", "front error", 0.031, bound=0.05)  # for tests/validation/Allrun
+    sphdemPost.record("case", "discharge coefficient", 0.92, bound=1.0, lower=0.8)
 """
 import re
 from pathlib import Path
@@ -110,24 +111,27 @@ def entry(dictionary, name):
                           check=True, capture_output=True, text=True).stdout.strip()
 
 
-def record(case, quantity, value, bound=None, unit=""):
-    """Records one measured error (and the bound a check holds it to, if any) in
+def record(case, quantity, value, bound=None, unit="", lower=None):
+    """Records one measured error (and the bounds a check holds it to: at most `bound`, at
+    least `lower`, if given; an error without `lower` is bounded in magnitude) in
     <case>/postProcessing/validation.csv, the table tests/validation/Allrun collects into its
     report: every number of the report comes from the script that measured it. A quantity
     measured again (a script run twice) replaces its row."""
     path = Path(case) / "postProcessing" / "validation.csv"
     path.parent.mkdir(parents=True, exist_ok=True)
     rows = [line for line in path.read_text().splitlines()[2:] if line.split(",")[0] != quantity] if path.exists() else []
-    rows.append(f"{quantity},{value:.6g},{'' if bound is None else f'{bound:.6g}'},{unit}")
-    path.write_text("# sphdem validation measures: quantity, value, bound (empty: reported only), unit\n"
-                    "quantity,value,bound,unit\n" + "\n".join(rows) + "\n")
+    number = lambda v: "" if v is None else f"{v:.6g}"
+    rows.append(f"{quantity},{value:.6g},{number(bound)},{unit},{number(lower)}")
+    path.write_text("# sphdem validation measures: quantity, value, upper and lower bound (empty: none), unit\n"
+                    "quantity,value,bound,unit,lower\n" + "\n".join(rows) + "\n")
 
 
 def recorded(case):
-    """The rows record() wrote in a case and its sub-cases: (quantity, value, bound or None, unit)."""
+    """The rows record() wrote in a case and its sub-cases: (quantity, value, bound, unit, lower),
+    a bound that is not set None."""
     rows = []
     for path in sorted(Path(case).glob("**/postProcessing/validation.csv")):
         for line in path.read_text().splitlines()[2:]:
-            quantity, value, bound, unit = line.split(",")
-            rows.append((quantity, float(value), float(bound) if bound else None, unit))
+            quantity, value, bound, unit, lower = line.split(",")
+            rows.append((quantity, float(value), float(bound) if bound else None, unit, float(lower) if lower else None))
     return rows

@@ -76,7 +76,7 @@ for run, law in (("Stokes.oneWay", "Stokes"), ("DiFelice.oneWay", "DiFelice"), (
         failed = True
 ratio = terminal["DiFelice.twoWay"] / terminal["DiFelice.oneWay"]
 print(f"two-way / one-way terminal velocity: {ratio:.3f} (the water dragged along by the grain's own reaction)")
-sphdemPost.record(case, "two-way / one-way terminal velocity", ratio, 1.5, "")
+sphdemPost.record(case, "two-way / one-way terminal velocity", ratio, 1.5, "", lower=1.0)
 if not 1.0 <= ratio <= 1.5:
     print("FAILED: two-way settling outside [1, 1.5] of one-way")
     failed = True

@@ -144,6 +144,6 @@ STUDIES = [
           "tests/validation/weirOverflow",
           spacings(particles, "spacing", [0.0125, 0.01, 0.0071428571], ["h/8", "h/10", "h/14"],
                    lambda dx: inletBuffer("sea", "floor", dx, 0.4)),
-          plot=("outflow against inflow", "discharge coefficient off 0.9"), quick=1,
+          plot=("outflow against inflow",), quick=1,
           notes="The inlet's buffer is 4 spacings deep at every resolution."),
 ]

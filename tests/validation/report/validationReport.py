@@ -87,7 +87,7 @@ def run_one(study, resolution, work, quick):
     if study.check:
         status = shell(f"{python} {project / study.check} .", "log.check") or status
     phases, steps, runs = solver_costs(case)
-    measures = [{"quantity": q, "value": v, "bound": b, "unit": u} for q, v, b, u in sphdemPost.recorded(case)]
+    measures = [{"quantity": q, "value": v, "bound": b, "unit": u, "lower": lo} for q, v, b, u, lo in sphdemPost.recorded(case)]
     result = {"label": resolution.label, "case": str(case.relative_to(project)), "status": status, "wall": wall, "steps": steps,
               "runs": runs, "phases": phases, "counts": particle_counts(case), "measures": measures}
     if status != 0 and not measures:
@@ -124,6 +124,19 @@ def self_convergence(study, results):
                                        "value": float(difference), "bound": None, "unit": spec.unit})
 
 
+def broken(m):
+    """Whether a measure breaks its bounds: |value| above `bound`, or, with `lower`, outside [lower, bound]."""
+    if m.get("lower") is not None:
+        return not m["lower"] <= m["value"] <= (m["bound"] if m["bound"] is not None else float("inf"))
+    return m["bound"] is not None and not abs(m["value"]) <= m["bound"]
+
+
+def format_bound(m):
+    if m.get("lower") is not None:
+        return f"{format_value(m['lower'], m['unit'])} to {format_value(m['bound'], m['unit'])}"
+    return format_value(m["bound"], m["unit"]) if m["bound"] is not None else ""
+
+
 def format_value(value, unit):
     if unit == "relative":
         return f"{100 * value:.3g}%"
@@ -157,10 +170,8 @@ def study_section(study, data, out):
             if m is None:
                 cells.append("")
                 continue
-            broken = m["bound"] is not None and not abs(m["value"]) <= m["bound"]
-            cells.append(format_value(m["value"], m["unit"]) + (" **(over)**" if broken else ""))
-            if m["bound"] is not None:
-                bound = format_value(m["bound"], m["unit"])
+            cells.append(format_value(m["value"], m["unit"]) + (" **(out)**" if broken(m) else ""))
+            bound = format_bound(m) or bound
         lines.append(f"| {q} | {bound} | " + " | ".join(cells) + " |")
     failed = [r for r in results if r.get("failure")]
     for r in failed:
@@ -204,14 +215,15 @@ def plot(study, results, path):
 
 
 def write_report(out, quick):
-    lines = ["# sphdem validation report" + (" (quick: the coarsest resolutions)" if quick else ""), "",
+    lines = ["# sphdem validation report" + (" (quick: one resolution per study)" if quick else ""), "",
              "Written by `tests/validation/Allrun" + (" -quick" if quick else "") + "` from the runs it made "
              "(their results: `data/<study>.json`, their cases: `build/validation/`). Each study runs one case of "
              "the validation ladder at several resolutions; its errors are the ones the case's own scripts "
-             "measure and bound (the test suite holds the coarsest to the same bounds). A bound marked "
-             "**(over)** is broken at that resolution. Errors in % are relative (to the scale their script "
+             "measure and bound. The bounds are written for one resolution, the one the test suite and "
+             "the quick flavour run (a coarser one may break them, and the table shows by how much); a value "
+             "marked **(out)** breaks its bound. Errors in % are relative (to the scale their script "
              "names); `dx` is the particle spacing.", ""]
-    broken = []
+    failures = []
     for study in STUDIES:
         path = out / "data" / f"{study.name}.json"
         if not path.exists():
@@ -220,11 +232,11 @@ def write_report(out, quick):
         lines += study_section(study, data, out)
         for r in data["results"]:
             if r.get("failure"):
-                broken.append(f"{study.name} {r['label']}: the run failed")
-            broken += [f"{study.name} {r['label']}: {m['quantity']} = {m['value']:.4g} over its bound {m['bound']:.4g}"
-                       for m in r["measures"] if m["bound"] is not None and not abs(m["value"]) <= m["bound"]]
+                failures.append(f"{study.name} {r['label']}: the run failed")
+            failures += [f"{study.name} {r['label']}: {m['quantity']} = {m['value']:.4g} outside its bound {format_bound(m)}"
+                         for m in r["measures"] if broken(m)]
     (out / "README.md").write_text("\n".join(lines))
-    return broken
+    return failures
 
 
 def machine():
@@ -261,10 +273,10 @@ def main(argv):
                 "results": results}
         (out / "data" / f"{study.name}.json").write_text(json.dumps(data, indent=1))
         write_report(out, quick)
-    broken = write_report(out, quick)
+    failures = write_report(out, quick)
     print(f"report: {out / 'README.md'}")
-    if broken:
-        print("bounds broken:\n  " + "\n  ".join(broken))
+    if failures:
+        print("bounds broken:\n  " + "\n  ".join(failures))
         if quick:
             sys.exit(1)
 

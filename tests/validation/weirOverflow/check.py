@@ -50,8 +50,7 @@ print(f"t >= {t0:g} s: inflow {q_in:.5f}, outflow {q_out:.5f} m^2/s ({100 * (q_o
       f"discharge coefficient q / q_critical = {q:.5f} / {q_critical:.5f} = {cd:.3f}")
 sphdemPost.record(case, "outflow against inflow", abs(q_out / q_in - 1), 0.02, "relative")
 sphdemPost.record(case, "level beside the inlet", abs(y - H) / dx, 0.5, "dx")
-# The band 0.80-1.0 as a distance from its middle, 0.9 +- 0.1.
-sphdemPost.record(case, "discharge coefficient off 0.9", abs(cd - 0.9), 0.1, "")
+sphdemPost.record(case, "discharge coefficient", cd, 1.0, "", lower=0.80)
 failures = []
 if abs(q_out / q_in - 1) > 0.02:
     failures.append("inflow and outflow differ")
