@@ -4,6 +4,7 @@
     tests/validation/Allrun -quick           the coarsest resolution of each: report/quick/README.md;
                                              exits non-zero if a run fails or breaks a bound
     tests/validation/Allrun -study NAME ...  only these studies (the others' last results stay)
+    tests/validation/Allrun -report [-quick] rewrites the report from the results, running nothing
 
 Each run is a copy of the case in build/validation/<flavour>/<study>/<resolution>/ (kept, for
 ParaView). A study's results go to report[/quick]/data/<study>.json the moment it ends; the
@@ -47,10 +48,10 @@ def solver_costs(case):
 
 
 def particle_counts(case):
-    """Particles per kind (fluid, wall, grain) that createParticles made for the case."""
+    """Particles per kind (fluid, wall, grain) that createParticles made for the case, summed over
+    its sub-cases that made their own (granularCollapse's columns)."""
     counts = {}
-    log = case / "log.createParticles"
-    if log.exists():
+    for log in sorted(case.glob("**/log.createParticles")):
         for _name, n, kind in re.findall(r"^Set (\S+): (\d+) (\w+) particles", log.read_text(), re.M):
             counts[kind] = counts.get(kind, 0) + int(n)
     return counts
@@ -249,13 +250,17 @@ def main(argv):
     quick = "-quick" in argv
     wanted = [argv[k + 1] for k, a in enumerate(argv) if a == "-study" and k + 1 < len(argv)]
     unknown = [w for w in wanted if w not in [s.name for s in STUDIES]]
-    if unknown or any(a not in ("-quick", "-study") and (k == 0 or argv[k - 1] != "-study") for k, a in enumerate(argv)):
+    if unknown or any(a not in ("-quick", "-study", "-report") and (k == 0 or argv[k - 1] != "-study") for k, a in enumerate(argv)):
         sys.exit(__doc__ + "\nvalid studies: " + " ".join(s.name for s in STUDIES)
                  + (f"\nunknown: {' '.join(unknown)}" if unknown else ""))
     if not (project / "platforms" / "bin" / "isphDem").exists():
         sys.exit(f"sphdem is not built: run {project}/Allwmake first")
     out = here / "quick" if quick else here
     (out / "data").mkdir(parents=True, exist_ok=True)
+    if "-report" in argv:
+        write_report(out, quick)
+        print(f"report: {out / 'README.md'}")
+        return
     commit = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=project, capture_output=True, text=True).stdout.strip()
     for study in STUDIES:
         if wanted and study.name not in wanted:
