@@ -115,3 +115,38 @@ TEST(NeighbourSearch, cellOrderSortKeepsIdsWithTheirParticles)
     }
     EXPECT_EQ(ids.size(), set.size());
 }
+
+// The coupling reads the grains' water neighbours off the water's list of water and grains:
+// turned round, that list must be exactly the grains' own search, pair for pair.
+TEST(NeighbourSearch, transposedPairsAreTheReverseSearch)
+{
+    Domain<2> domain;
+    domain.lower.setConstant(-0.5);
+    domain.upper.setConstant(1.0);
+    const auto water = randomPoints<2>(3000, domain, 3, 0.1);
+    const auto grains = randomPoints<2>(1000, domain, 4, 0.2);  // some beyond the water
+    const double radius = 0.06;
+    std::vector<Vector<2>> all(water);
+    all.insert(all.end(), grains.begin(), grains.end());
+    CellList<2> allCells;
+    allCells.build(all, radius, domain);  // points beyond the box are clamped into its edge cells
+    PairList waterPairs, transposed;
+    buildPairList(water, all, allCells, radius, true, waterPairs);
+    transposePairs(waterPairs, water.size(), grains.size(), transposed);
+
+    CellList<2> waterCells;
+    waterCells.build(water, radius, domain);
+    PairList direct;
+    buildPairList(grains, water, waterCells, radius, false, direct);
+    ASSERT_EQ(transposed.nParticles(), grains.size());
+    ASSERT_EQ(transposed.nPairs(), direct.nPairs());
+    EXPECT_GT(direct.nPairs(), grains.size()) << "the test must exercise real neighbourhoods";
+    for (std::size_t g = 0; g < grains.size(); ++g)
+    {
+        std::vector<unsigned> a(transposed.neighbours.begin() + long(transposed.begin(g)), transposed.neighbours.begin() + long(transposed.end(g)));
+        std::vector<unsigned> b(direct.neighbours.begin() + long(direct.begin(g)), direct.neighbours.begin() + long(direct.end(g)));
+        EXPECT_TRUE(std::is_sorted(a.begin(), a.end())) << "grain " << g;
+        std::sort(b.begin(), b.end());
+        ASSERT_EQ(a, b) << "grain " << g;
+    }
+}

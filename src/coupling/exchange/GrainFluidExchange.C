@@ -46,7 +46,8 @@ double GrainFluidExchange<Dim>::wallFill(const Kernel& kernel, const Vector<Dim>
 }
 
 template<int Dim>
-void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads)
+void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads,
+                                         const PairList* waterPairs)
 {
     const std::size_t nf = water.size(), ng = grains.size();
     loads.force.assign(ng, Vector<Dim>::Zero());
@@ -58,10 +59,15 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     if (ng == 0 || nf == 0) return;
 
     // Grains query the water within h_c. The cells span the water; grains beyond it find no
-    // neighbours (the list clamps queries).
+    // neighbours (the list clamps queries, and the distance test keeps the pairs exact).
     const auto& xw = water.position();
-    cells_.build(xw, couplingLength_, enclosingDomain(xw, couplingLength_));
-    buildPairList(grains.position(), xw, cells_, couplingLength_, false, pairs_);
+    if (waterPairs)
+        transposePairs(*waterPairs, nf, ng, pairs_);
+    else
+    {
+        cells_.build(xw, couplingLength_, enclosingDomain(xw, couplingLength_));
+        buildPairList(grains.position(), xw, cells_, couplingLength_, false, pairs_);
+    }
     weights_.assign(pairs_.nPairs(), 0.0);
 
     const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
@@ -115,7 +121,8 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
         // The spread of the water about its centroid in the kernel: nearly one-dimensional (a grain
         // beside a thin jet of water) gives no reliable gradient, and no pressure force.
         const Tensor<Dim> spread = normal.template bottomRightCorner<Dim, Dim>() - normal.template bottomLeftCorner<Dim, 1>() * normal.template topRightCorner<1, Dim>();
-        const Eigen::SelfAdjointEigenSolver<Tensor<Dim>> shape(spread);
+        Eigen::SelfAdjointEigenSolver<Tensor<Dim>> shape;
+        shape.computeDirect(spread, Eigen::EigenvaluesOnly);  // closed form for 2x2 and 3x3: no iterations
         const bool wellShaped = shape.eigenvalues()(0) > 0.1 * shape.eigenvalues()(Dim - 1);
         const Vector<Dim> gradP = wellShaped ? Vector<Dim>(normal.ldlt().solve(rhs).template tail<Dim>()) : Vector<Dim>::Zero();
         // The water's share of the kernel's part that is not wall (a grain on the floor: all of it).

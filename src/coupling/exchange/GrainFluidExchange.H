@@ -52,8 +52,11 @@ public:
     void setWalls(const ParticleSet<Dim>* walls, double volume);
 
     // Interpolates the water at the grains and fills the DEM's loads (force, dragCoefficient,
-    // fluidVelocity); keeps the weights for spreadReaction.
-    void interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads);
+    // fluidVelocity); keeps the weights for spreadReaction. `waterPairs`, if given, are the
+    // pairs GrainPorosity found at these positions within the same h_c (water -> water and
+    // grains): the grains' water neighbours are read off them instead of searched again.
+    void interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads,
+                     const PairList* waterPairs = nullptr);
 
     // Force per unit water mass on each water particle [m/s^2] from the grains' drag
     // (loads.meanDrag after the DEM advance), added to `acceleration`. Returns the fastest rate
@@ -76,7 +79,7 @@ private:
     std::vector<ClosureFactors> factors_;  // a separable drag's factors at each water particle
     std::vector<Vector<Dim>> walls_;
     double wallVolume_ = 0;
-    CellList<Dim> cells_, wallCells_;  // of the water (each step), of the walls (once)
+    CellList<Dim> cells_, wallCells_;  // of the water (each step, unless given its pairs), of the walls (once)
     PairList pairs_;                 // grains -> water
     std::vector<double> wetted_, porosity_;
     std::vector<double> weights_;    // per grain-water pair: V_a W_ia / S_i

@@ -41,6 +41,9 @@ public:
     // A fresh lattice: the water fills the mixture (its masses are scaled by eps afterwards).
     void fromLattice(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, double rho, std::vector<double>& eps);
     double couplingLength() const { return couplingLength_; }
+    // The pairs of the last sums: each water particle's neighbours within h_c among the water
+    // (indices below the water's count) and the grains (the water's count plus the grain's index).
+    const PairList& pairs() const { return pairs_; }
 
 private:
     double couplingLength_, minPorosity_;

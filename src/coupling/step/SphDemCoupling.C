@@ -93,7 +93,8 @@ void SphDemCoupling<Dim>::advance(ParticleSet<Dim>& water, DemSolver<Dim>& dem, 
     }
     {
         PhaseTimers::Scope s(timers_, tExchange_);
-        exchange_.interpolate(water, grains, loads_);
+        // Two-way, the porosity's pairs (at these positions, within the same h_c) hold the grains'.
+        exchange_.interpolate(water, grains, loads_, settings_.twoWay ? &porosity_.pairs() : nullptr);
     }
     dem.advance(dt, &loads_);
     {

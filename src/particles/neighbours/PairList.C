@@ -1,5 +1,7 @@
 #include "PairList.H"
 
+#include <algorithm>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -67,6 +69,28 @@ void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vect
         }
     }
     pairs.offsets[n] = pairs.neighbours.size();
+}
+
+void transposePairs(const PairList& pairs, std::size_t first, std::size_t n, PairList& out)
+{
+    out.counts.assign(n, 0);
+    for (unsigned j : pairs.neighbours)
+        if (j >= first && j - first < n) ++out.counts[j - first];
+    out.offsets.resize(n + 1);
+    out.offsets[0] = 0;
+    for (std::size_t k = 0; k < n; ++k) out.offsets[k + 1] = out.offsets[k] + out.counts[k];
+    out.neighbours.resize(out.offsets[n]);
+    std::fill(out.counts.begin(), out.counts.end(), 0u);  // now the fill position of each k
+    for (std::size_t i = 0; i < pairs.nParticles(); ++i)
+        for (std::size_t q = pairs.begin(i); q < pairs.end(i); ++q)
+        {
+            const unsigned j = pairs.neighbours[q];
+            if (j >= first && j - first < n)
+            {
+                const std::size_t k = j - first;
+                out.neighbours[out.offsets[k] + out.counts[k]++] = unsigned(i);
+            }
+        }
 }
 
 template void buildPairList<2>(const std::vector<Vector<2>>&, const std::vector<Vector<2>>&, const CellList<2>&,

@@ -29,6 +29,11 @@ template<int Dim>
 void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vector<Dim>>& target,
                    const CellList<Dim>& cells, double radius, bool sameSet, PairList& pairs);
 
+// The pairs (i, j) of `pairs` whose j lies in [first, first + n), turned round: out lists under
+// each k < n the queries i that found first + k, in ascending i. (The coupling finds grain ->
+// water pairs so in the water -> water-and-grains list it has built, without a second search.)
+void transposePairs(const PairList& pairs, std::size_t first, std::size_t n, PairList& out);
+
 extern template void buildPairList<2>(const std::vector<Vector<2>>&, const std::vector<Vector<2>>&,
                                       const CellList<2>&, double, bool, PairList&);
 extern template void buildPairList<3>(const std::vector<Vector<3>>&, const std::vector<Vector<3>>&,
