@@ -2,6 +2,7 @@ sphdem_library(isph
     SOURCES
         pressureSolvers/PressureSolver.C
         pressureSolvers/HypreAmgSolver.C
+        pressureSolvers/JacobiPcgSolver.C
         projection/IsphSettings.C
         projection/IsphSolver.C
         openBoundaries/Inlets.C

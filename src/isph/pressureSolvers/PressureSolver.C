@@ -1,5 +1,6 @@
 #include "PressureSolver.H"
 #include "HypreAmgSolver.H"
+#include "JacobiPcgSolver.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
@@ -102,7 +103,9 @@ private:
 
 
 // PCG with the preconditioner that measured fastest for the size of the system
-// (tests/benchmarks/isphBenchmark.sh, 2 threads, time per solve):
+// (tests/benchmarks/isphBenchmark.sh, 2 threads, time per solve; diagonal: Eigen's CG, before
+// JacobiPcgSolver, whose threaded vector operations save 17% of a solve on 2 threads at 100k
+// rows in 3D: 2.42 s against 2.93 s for 3 solves, 167 iterations each, the same on 1 thread):
 //   2D  20k rows: BoomerAMG 0.033 s, diagonal 0.066 s, DIC 0.120 s; 100k: 0.20 / 0.90 / 1.68 s;
 //       3200 rows (dam break): BoomerAMG 13.3 s against DIC 19.8 s over the run
 //   3D  20k rows: diagonal 0.050 s, BoomerAMG 0.126 s; 100k: diagonal 0.99 s, BoomerAMG 1.21 s
@@ -124,9 +127,7 @@ public:
         const bool multigrid = stiff_ || A.rows() >= (threeD ? 200000 : 2000);
         if (!multigrid)
         {
-            if (!diagonal_)
-                diagonal_ = std::make_unique<IterativeSolver<Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
-                                                                                      Eigen::DiagonalPreconditioner<double>>>>(dict_, "PCG");
+            if (!diagonal_) diagonal_ = std::make_unique<JacobiPcgSolver>(dict_);
             if (threeD) guess_ = x;
             SolverPerformance p = diagonal_->solve(A, b, x);
             if (!threeD || (p.converged && p.iterations <= maxDiagonalIterations)) return p;
@@ -172,7 +173,7 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& fvSolution
                                                                             Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>>>(d, "PCG(DIC)");
         if (pre == "none")
             return std::make_unique<IterativeSolver<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::IdentityPreconditioner>>>(d, "PCG");
-        return std::make_unique<IterativeSolver<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>>>>(d, "PCG");
+        return std::make_unique<JacobiPcgSolver>(d);
     }
     if (solver == "PBiCGStab")
     {

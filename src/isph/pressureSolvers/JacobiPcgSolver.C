@@ -1,0 +1,117 @@
+#include "JacobiPcgSolver.H"
+
+#include "parallel/WaitPolicy.H"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace sphdem
+{
+
+namespace
+{
+
+// Dot products are summed per block of rows, then over the blocks in order: the same bits
+// whatever the number of threads (and from run to run), so that a run continued from a written
+// time repeats the uninterrupted one on any machine.
+constexpr long blockRows = 1024;
+
+struct Csr
+{
+    const int* outer;
+    const int* inner;
+    const double* value;
+    double row(long i, const double* v) const
+    {
+        double s = 0;
+        for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * v[inner[k]];
+        return s;
+    }
+};
+
+}  // namespace
+
+SolverPerformance JacobiPcgSolver::solve(const SparseMatrix& A, const VectorX& b, VectorX& x)
+{
+    SolverPerformance perf;
+    perf.solverName = "PCG";
+    const long n = A.rows();
+    if (x.size() != n) x = VectorX::Zero(n);
+    const SparseMatrix* compressed = &A;
+    SparseMatrix copy;
+    if (!A.isCompressed()) copy = A, copy.makeCompressed(), compressed = &copy;
+    const Csr M{compressed->outerIndexPtr(), compressed->innerIndexPtr(), compressed->valuePtr()};
+    for (auto* v : {&r_, &z_, &p_, &q_, &inverseDiagonal_}) v->resize(std::size_t(n));
+    double *r = r_.data(), *z = z_.data(), *p = p_.data(), *q = q_.data(), *invD = inverseDiagonal_.data(), *xv = x.data();
+    const double* bv = b.data();
+    const long blocks = (n + blockRows - 1) / blockRows;
+    partial_.resize(std::size_t(3 * blocks));
+    // Three parallel loops per iteration: with sleeping threads they pay from about this size.
+    const bool threads = n > (passiveWaitPolicy() ? 20000 : 2000);
+    // sums[k] = the sum over the rows of what `row(i, s)` adds to s[k], blockwise (see blockRows).
+    const auto sweep = [&](int nSums, auto&& row) {
+        std::array<double, 3> sums{0, 0, 0};
+#pragma omp parallel for schedule(static) if (threads)
+        for (long block = 0; block < blocks; ++block)
+        {
+            std::array<double, 3> s{0, 0, 0};
+            for (long i = block * blockRows; i < std::min(n, (block + 1) * blockRows); ++i) row(i, s);
+            for (int k = 0; k < nSums; ++k) partial_[std::size_t(3 * block + k)] = s[std::size_t(k)];
+        }
+        for (long block = 0; block < blocks; ++block)
+            for (int k = 0; k < nSums; ++k) sums[std::size_t(k)] += partial_[std::size_t(3 * block + k)];
+        return sums;
+    };
+
+    const auto start = sweep(3, [&](long i, std::array<double, 3>& s) {
+        double diagonal = 0;
+        for (int k = M.outer[i]; k < M.outer[i + 1]; ++k)
+            if (M.inner[k] == i) diagonal += M.value[k];
+        invD[i] = diagonal != 0 ? 1 / diagonal : 1;  // as Eigen's DiagonalPreconditioner
+        r[i] = bv[i] - M.row(i, xv);
+        z[i] = invD[i] * r[i];
+        p[i] = z[i];
+        s[0] += bv[i] * bv[i], s[1] += r[i] * r[i], s[2] += r[i] * z[i];
+    });
+    const double bb = start[0];
+    double rr = start[1], rz = start[2];
+    const double bNorm = std::sqrt(bb);
+    perf.initialResidual = bNorm > 0 ? std::sqrt(rr) / bNorm : std::sqrt(rr);
+    const double target = std::max(tolerance_, relTol_ * perf.initialResidual);
+    const double stop2 = target * target * (bNorm > 0 ? bb : 1.0);
+    // Counted as Eigen's ConjugateGradient counts them: the iteration that converges is not.
+    long iterations = 0;
+    while (rr >= stop2 && iterations < maxIter_ && rz != 0)
+    {
+        const double pq = sweep(1, [&](long i, std::array<double, 3>& s) {
+            q[i] = M.row(i, p);
+            s[0] += p[i] * q[i];
+        })[0];
+        const double alpha = rz / pq;
+        const auto updated = sweep(2, [&](long i, std::array<double, 3>& s) {
+            xv[i] += alpha * p[i];
+            r[i] -= alpha * q[i];
+            z[i] = invD[i] * r[i];
+            s[0] += r[i] * z[i], s[1] += r[i] * r[i];
+        });
+        rr = updated[1];
+        if (rr < stop2) break;
+        ++iterations;
+        const double beta = updated[0] / rz;
+        rz = updated[0];
+#pragma omp parallel for schedule(static) if (threads)
+        for (long i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+    }
+    // The true residual (the recursion drifts from it in round-off), as the other solvers report.
+    const double trueRr = sweep(1, [&](long i, std::array<double, 3>& s) {
+        const double e = bv[i] - M.row(i, xv);
+        s[0] += e * e;
+    })[0];
+    perf.iterations = iterations;
+    perf.finalResidual = bNorm > 0 ? std::sqrt(trueRr) / bNorm : std::sqrt(trueRr);
+    perf.converged = rr < stop2 && x.allFinite();  // the recursion's test, as Eigen's CG
+    return perf;
+}
+
+}  // namespace sphdem
