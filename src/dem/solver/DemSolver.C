@@ -5,6 +5,7 @@
 #include "error/FatalError.H"
 #include "error/NonFiniteState.H"
 #include "fileOps/fileOps.H"
+#include "parallel/WaitPolicy.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
 #include <algorithm>
@@ -98,11 +99,11 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
 template<int Dim>
 bool DemSolver<Dim>::parallel() const
 {
-    // Waking the threads costs more than a sweep over a few thousand grains (a DEM sub-step
-    // has five parallel loops; with OMP_WAIT_POLICY=PASSIVE, as the test suite runs, each wake-up
-    // is a futex call: the 2100-grain collapse took 11 minutes instead of 1.5 when every loop
-    // from 512 grains on was parallel).
-    return grains_.size() > 8192;
+    // A DEM sub-step has five parallel loops. With OMP_WAIT_POLICY=PASSIVE, as the test suite
+    // runs, each wakes the sleeping threads with a futex call, which costs more than a sweep over
+    // a few thousand grains (the 2100-grain collapse took 11 minutes instead of 1.5 when every
+    // loop from 512 grains on was parallel); spinning threads (the default) wake at once.
+    return grains_.size() > (passiveWaitPolicy() ? 8192u : 1024u);
 }
 
 template<int Dim>
