@@ -14,6 +14,7 @@ export SPHDEM_PROJECT_DIR=$project
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp "$project/tutorials/RunFunctions" "$work/"
+. "$project/tests/benchmarks/BenchmarkFunctions"
 
 if [ "${1:-}" != large ]; then
 echo "## Dam break, 2D"
@@ -49,32 +50,8 @@ for dim in 2 3; do
     sizes=$sizes2; [ $dim = 3 ] && sizes=$sizes3
     for rows in $sizes; do
         c="$work/block${dim}_$rows"
-        mkdir -p "$c/system" "$c/constant"
-        cp "$project/tutorials/hydrostaticTank/system/"{controlDict,fvSolution,sphSchemes} "$c/system/"
-        cp "$project/tutorials/hydrostaticTank/constant/"{g,transportProperties} "$c/constant/"
-        if [ $dim = 2 ]; then
-            side=$(awk -v r=$rows 'BEGIN{printf "%d", sqrt(r)}'); lo="(0 0)"; hi="(1 1)"; top="(1 1.5)"
-        else
-            side=$(awk -v r=$rows 'BEGIN{printf "%d", r^(1/3)}'); lo="(0 0 0)"; hi="(1 1 1)"; top="(1 1.5 1)"
-            sed -i 's/value .*/value (0 -9.81 0);/' "$c/constant/g"
-        fi
-        cat > "$c/system/createParticlesDict" <<DICT
-FoamFile { version 2.0; format ascii; class dictionary; object createParticlesDict; }
-dimension $dim;
-spacing $(awk -v s=$side 'BEGIN{printf "%.8g", 1 / s}');
-regions
-{
-    water { kind fluid; density 1000; geometry { type box; min $lo; max $hi; } hydrostatic { freeSurface 1; } }
-    walls { kind wall; open (yMax); geometry { type box; min $lo; max $top; } }
-}
-DICT
+        stillWaterBlock "$c" $dim $rows
         ( cd "$c"
-          "$bin/createParticles" > log.createParticles 2>&1
-          dt=$(awk -v s=$side 'BEGIN{printf "%.3g", 0.1 * 1.3 / s / 3.2}')
-          "$bin/sphdemDictionary" system/controlDict -entry deltaT -set "$dt"
-          "$bin/sphdemDictionary" system/controlDict -entry endTime -set "$(awk -v d=$dt 'BEGIN{printf "%.6g", 3 * d}')"
-          "$bin/sphdemDictionary" system/controlDict -entry adjustTimeStep -set no
-          "$bin/sphdemDictionary" system/controlDict -entry writeInterval -set 1000
           for s in "PCG DIC" "PCG diagonal" "PCG BoomerAMG" "PBiCGStab DILU" "CHOLMOD none"; do
               set -- $s
               # Direct and ILU solvers beyond the sizes where they already lose by 10-500 times

@@ -260,6 +260,11 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
                 if (energyGuard) energyGuard->check(isph->mechanicalEnergy(datum), time.value(), [&] { return isph->fastestParticle(); });
                 isph->lastSolve().print(std::cout, "p");
                 std::cout << "Free-surface particles = " << isph->nFreeSurface() << ", max |U| = " << isph->maxSpeed() << '\n';
+                if (time.timeIndex() == startIndex + 1 && water->size() > 0)
+                    std::cout << "Neighbour pairs: " << double(isph->nPairs()) / double(water->size())
+                              << " per water particle; pressure matrix: " << isph->nPressureRows() << " rows, "
+                              << double(isph->nPressureNonZeros()) / double(std::max<std::size_t>(isph->nPressureRows(), 1))
+                              << " non-zeros per row\n";
                 // The implicit resistance has no step limit; an explicit one would need dt < 2 / rate.
                 if (medium && isph->resistanceRate() > 0)
                     std::cout << "Porous resistance: fastest decay " << isph->resistanceRate() << " 1/s (explicit limit "

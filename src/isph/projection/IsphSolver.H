@@ -70,6 +70,12 @@ public:
     double maxSpeed() const { return maxSpeed_; }
     double courantNumber(double dt) const { return maxSpeed_ * dt / h_; }
     std::size_t nFreeSurface() const { return nSurface_; }
+    // Sizes of the last step, for the cost report: the neighbour pairs of the water (with water
+    // and walls, within 1.1 support radii; each pair of water counted under both particles) and
+    // the pressure matrix's rows and non-zeros.
+    std::size_t nPairs() const { return pairs_.nPairs(); }
+    std::size_t nPressureRows() const { return std::size_t(matrix_.rows()); }
+    std::size_t nPressureNonZeros() const { return std::size_t(matrix_.nonZeros()); }
     // The water's kinetic plus potential energy [J] (per metre in 2D), potential counted from
     // the height `datum` along gravity; and the lowest height of water and walls.
     double mechanicalEnergy(double datum) const;
