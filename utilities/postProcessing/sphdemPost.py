@@ -82,6 +82,16 @@ def open_boundaries(case, log="log.isphDem"):
     return {name: np.array(rows) for name, rows in totals.items()}
 
 
+def wall_time_per_phase(log):
+    """(steps, {phase: seconds}) of a solver log: the steps it took ("Time = " lines) and its
+    closing "Wall time per phase" table, "total" included."""
+    text = Path(log).read_text()
+    steps = len(re.findall(r"^Time = ", text, re.M))
+    table = text.rsplit("Wall time per phase", 1)[1] if "Wall time per phase" in text else ""
+    rows = re.findall(r"^    ([a-zA-Z][a-zA-Z ]*?)\s{2,}([0-9.]+)", table, re.M)
+    return steps, {name: float(seconds) for name, seconds in rows if name != "phase"}
+
+
 def write_csv(path, header, columns, source):
     """A CSV with a comment line naming its source, then a header and the columns."""
     path = Path(path)

@@ -7,9 +7,10 @@ ones the case's own scripts measure and record (sphdemPost.record, postProcessin
 with the bounds those scripts hold them to; `plot` names the errors drawn against wall time.
 `selfConvergence` compares a time series of every run with the finest run's (the reference of a
 case without measurements, and a measure of what resolution still changes).
-The quick flavour (Allrun -quick, in CI) runs one resolution of each study, `quick`: the coarsest
-one that the case's bounds are written for (where a coarser one breaks them, the full report shows
-by how much), with `quickEdits` if that run is made shorter; it fails on a broken bound.
+The quick flavour (Allrun -quick, in CI) runs one resolution of each study, `quick`: the coarsest,
+unless it breaks the case's bounds, which were written for the case's own resolution; then that
+one (the full report shows by how much the coarser one misses). With `quickEdits` if that run is
+made shorter. It fails on a broken bound or a failed run.
 """
 from dataclasses import dataclass, field
 
@@ -25,7 +26,6 @@ class SelfConvergence:
     csv: str                        # a time series every run writes, relative to the case
     columns: tuple                  # (time column, value columns...) by header name
     unit: str = "m"
-    relative: bool = False          # differences relative to the finest run's values
 
 
 @dataclass
@@ -81,7 +81,7 @@ STUDIES = [
                                (particles, "regions/top/geometry/max"): f"(0.006 {0.01 + 3 * dx:.8g})",
                                ("constant/domainProperties", "min"): f"(0 {-4 * dx:.8g})",
                                ("constant/domainProperties", "max"): f"(0.006 {0.01 + 4 * dx:.8g})"}),
-          plot=("profile",),
+          plot=("profile",), quick=2,
           notes="Three wall layers at every resolution; the periodic length, 6 mm, holds a whole number of spacings."),
     Study("porousHydrostatic", "Porous hydrostatics", "analytic: grad p = rho g in and above a bed", "tests/validation/porousHydrostatic",
           spacings(particles, "spacing", [0.005, 0.0035714286, 0.0025], ["H/20", "H/28", "H/40"],
@@ -96,7 +96,7 @@ STUDIES = [
                                (particles, "regions/right/geometry/max"): f"({0.06 + 3 * dx:.8g} 0.18)",
                                ("constant/domainProperties", "min"): f"({-3 * dx:.8g} 0)",
                                ("constant/domainProperties", "max"): f"({0.06 + 3 * dx:.8g} 0.18)"}),
-          plot=("Ergun gradient from the taps", "Ergun gradient from the momentum"), quick=1,
+          plot=("Ergun gradient from the taps", "Ergun gradient from the momentum"),
           notes="Beads of 2.7 mm held at 0.9 and lifted at 1.1 of the fluidising drive; the water's spacing varies, "
                 "with three layers of side wall."),
     Study("porousDamBreak", "Porous dam break", "Liu et al. (1999), free surface at t = 0.2 ... 2.2 s",
@@ -109,7 +109,7 @@ STUDIES = [
     Study("grainSettling", "Single grain settling (d = 100 um, water)", "Stokes and Di Felice drag: the ODE",
           "tests/validation/grainSettling",
           spacings(particles, "spacing", [2e-4, 1.4e-4, 1e-4, 0.7e-4], ["2 d", "1.4 d", "d", "0.7 d"]),
-          plot=("terminal velocity Stokes.oneWay", "terminal velocity DiFelice.oneWay")),
+          plot=("terminal velocity Stokes.oneWay", "terminal velocity DiFelice.oneWay"), quick=2),
     Study("hinderedSettling", "Hindered settling", "Di Felice (1994), the uniform suspension", "tests/validation/hinderedSettling",
           spacings(particles, "spacing", [0.004, 0.003, 0.002], ["4 mm", "3 mm", "2 mm"]),
           plot=("speed ratio eps 0.7 / 0.9", "settling speed eps 0.9"), quick=1,
@@ -138,7 +138,7 @@ STUDIES = [
     Study("openChannel", "Open channel (velocity inlet, outlet)", "U H of the inflow, depth H", "tests/validation/openChannel",
           spacings(particles, "spacing", [0.00625, 0.005, 0.0035714286], ["H/8", "H/10", "H/14"],
                    lambda dx: inletBuffer("upstream", "bed", dx, 0.2)),
-          plot=("discharge outlet", "depth"), quick=1,
+          plot=("discharge outlet", "depth"),
           notes="The inlet's buffer is 4 spacings deep at every resolution."),
     Study("weirOverflow", "Broad-crested weir (level inlet, outlet)", "critical flow on the crest (Bos 1976)",
           "tests/validation/weirOverflow",

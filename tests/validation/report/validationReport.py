@@ -3,7 +3,7 @@
     tests/validation/Allrun                  every study at every resolution: report/README.md
     tests/validation/Allrun -quick           the coarsest resolution of each: report/quick/README.md;
                                              exits non-zero if a run fails or breaks a bound
-    tests/validation/Allrun -study NAME ...  only these studies (the others' last results stay)
+    tests/validation/Allrun -study A -study B  only these studies (the others' last results stay)
     tests/validation/Allrun -report [-quick] rewrites the report from the results, running nothing
 
 Each run is a copy of the case in build/validation/<flavour>/<study>/<resolution>/ (kept, for
@@ -37,13 +37,11 @@ def solver_costs(case):
     its sub-cases), the steps they took and how many runs; phases in the order the logs list them."""
     phases, steps, runs = {}, 0, 0
     for log in sorted(case.glob("**/log.isphDem")):
-        text = log.read_text()
+        taken, table = sphdemPost.wall_time_per_phase(log)
         runs += 1
-        steps += len(re.findall(r"^Time = ", text, re.M))
-        table = text.rsplit("Wall time per phase", 1)[-1] if "Wall time per phase" in text else ""
-        for name, seconds in re.findall(r"^    ([a-zA-Z][a-zA-Z ]*?)\s{2,}([0-9.]+)", table, re.M):
-            if name != "phase":
-                phases[name] = phases.get(name, 0.0) + float(seconds)
+        steps += taken
+        for name, seconds in table.items():
+            phases[name] = phases.get(name, 0.0) + seconds
     return phases, steps, runs
 
 
@@ -62,7 +60,7 @@ def failure(case):
     for log in sorted(case.glob("**/log.*")):
         text = log.read_text(errors="replace")
         if "FATAL ERROR" in text:
-            return f"{log.relative_to(case)}:\n" + text[text.index("FATAL ERROR") - 13:].strip()[:1500]
+            return f"{log.relative_to(case)}:\n" + text[max(0, text.index("FATAL ERROR") - 13):].strip()[:1500]
     return (case / "log.Allrun").read_text(errors="replace")[-1500:]
 
 
@@ -91,7 +89,8 @@ def run_one(study, resolution, work, quick):
     measures = [{"quantity": q, "value": v, "bound": b, "unit": u, "lower": lo} for q, v, b, u, lo in sphdemPost.recorded(case)]
     result = {"label": resolution.label, "case": str(case.relative_to(project)), "status": status, "wall": wall, "steps": steps,
               "runs": runs, "phases": phases, "counts": particle_counts(case), "measures": measures}
-    if status != 0 and not measures:
+    # A run that failed without breaking a recorded bound failed for a reason the report must show.
+    if status != 0 and not any(broken(m) for m in measures):
         result["failure"] = failure(case)
     return result
 
@@ -110,17 +109,20 @@ def self_convergence(study, results):
         data = np.loadtxt(path, delimiter=",", comments="#", skiprows=2, ndmin=2)
         return {name: data[:, header.index(name)] for name in spec.columns}
 
-    finest = table(results[-1])
+    finest = table(results[-1]) if not results[-1].get("failure") else None
     for result in results[:-1]:
         mine = table(result)
         if mine is None or finest is None:
             continue
         t_name, *names = spec.columns
-        common = min(mine[t_name][-1], finest[t_name][-1])
-        shared = mine[t_name] <= common + 1e-9
+        begin = max(mine[t_name][0], finest[t_name][0])
+        end = min(mine[t_name][-1], finest[t_name][-1])
+        shared = (mine[t_name] >= begin - 1e-9) & (mine[t_name] <= end + 1e-9)
+        if not shared.any():
+            continue
         for name in names:
             reference = np.interp(mine[t_name][shared], finest[t_name], finest[name])
-            difference = np.max(np.abs(mine[name][shared] - reference))
+            difference = np.nanmax(np.abs(mine[name][shared] - reference))
             result["measures"].append({"quantity": f"{name}: largest difference to {results[-1]['label']}",
                                        "value": float(difference), "bound": None, "unit": spec.unit})
 
@@ -134,7 +136,8 @@ def broken(m):
 
 def format_bound(m):
     if m.get("lower") is not None:
-        return f"{format_value(m['lower'], m['unit'])} to {format_value(m['bound'], m['unit'])}"
+        return f"at least {format_value(m['lower'], m['unit'])}" if m["bound"] is None else \
+            f"{format_value(m['lower'], m['unit'])} to {format_value(m['bound'], m['unit'])}"
     return format_value(m["bound"], m["unit"]) if m["bound"] is not None else ""
 
 
@@ -215,7 +218,9 @@ def plot(study, results, path):
     return True
 
 
-def write_report(out, quick):
+def write_report(out, quick, only=()):
+    """Writes README.md and the plots from every study's results; returns the failures of the
+    studies in `only` (all if empty)."""
     lines = ["# sphdem validation report" + (" (quick: one resolution per study)" if quick else ""), "",
              "Written by `tests/validation/Allrun" + (" -quick" if quick else "") + "` from the runs it made "
              "(their results: `data/<study>.json`, their cases: `build/validation/`). Each study runs one case of "
@@ -232,6 +237,8 @@ def write_report(out, quick):
         data = json.loads(path.read_text())
         lines += study_section(study, data, out)
         for r in data["results"]:
+            if only and study.name not in only:
+                continue
             if r.get("failure"):
                 failures.append(f"{study.name} {r['label']}: the run failed")
             failures += [f"{study.name} {r['label']}: {m['quantity']} = {m['value']:.4g} outside its bound {format_bound(m)}"
@@ -278,7 +285,7 @@ def main(argv):
                 "results": results}
         (out / "data" / f"{study.name}.json").write_text(json.dumps(data, indent=1))
         write_report(out, quick)
-    failures = write_report(out, quick)
+    failures = write_report(out, quick, wanted)
     print(f"report: {out / 'README.md'}")
     if failures:
         print("bounds broken:\n  " + "\n  ".join(failures))
