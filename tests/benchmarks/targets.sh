@@ -75,12 +75,12 @@ echo; echo "## 4. DEM against LAMMPS (the same grains; benchmarkDem and lammpsGr
 echo "| grains | threads / processes | sphdem M grain-steps/s | LAMMPS M grain-steps/s | ratio | target 1 |"
 echo "|---|---|---|---|---|---|"
 sizes="10000 100000"; [ "${1:-}" = quick ] && sizes=10000
+rate() { echo "$1" | sed -E 's/.*: +([0-9.]+) M grain-steps.*/\1/'; }  # of a benchmarkDem or LAMMPS line
 for dim in 2 3; do
     for n in $sizes; do
         for t in 1 2; do
             ours=$(OMP_NUM_THREADS=$t "$bench/benchmarkDem" $dim $n)
             theirs=$(OMP_NUM_THREADS=1 bash "$project/tests/benchmarks/lammpsGranular.sh" $dim $n $t)
-            rate() { echo "$1" | sed -E 's/.*: +([0-9.]+) M grain-steps.*/\1/'; }
             a=$(rate "$ours") b=$(rate "$theirs")
             grains=$(echo "$ours" | awk '{print $3}')
             awk -v d=$dim -v g="$grains" -v t=$t -v a="$a" -v b="$b" 'BEGIN {

@@ -1,8 +1,9 @@
 """tests/validation/Allrun: runs the validation studies (studies.py) and writes their report.
 
     tests/validation/Allrun                  every study at every resolution: report/README.md
-    tests/validation/Allrun -quick           the coarsest resolution of each: report/quick/README.md;
-                                             exits non-zero if a run fails or breaks a bound
+    tests/validation/Allrun -quick           one resolution of each (studies.py: `quick`), to
+                                             report/quick/README.md; exits non-zero if a run fails
+                                             or breaks a bound
     tests/validation/Allrun -study A -study B  only these studies (the others' last results stay)
     tests/validation/Allrun -report [-quick] rewrites the report from the results, running nothing
 
@@ -73,8 +74,10 @@ def run_one(study, resolution, work, quick):
     shutil.copytree(project / study.source, case)
     shutil.copy(project / "tutorials" / "RunFunctions", work)
     env = dict(os.environ, SPHDEM_PROJECT_DIR=str(project))
-    shell = lambda command, log: subprocess.run(["bash", "-c", command], cwd=case, env=env,
-                                                stdout=open(case / log, "w"), stderr=subprocess.STDOUT).returncode
+
+    def shell(command, log):
+        with open(case / log, "w") as out:
+            return subprocess.run(["bash", "-c", command], cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT).returncode
     shell("./Allclean", "log.Allclean")
     for (file, entry), value in {**study.common, **resolution.edits, **(study.quickEdits if quick else {})}.items():
         subprocess.run([str(project / "platforms" / "bin" / "sphdemDictionary"), file, "-entry", entry,
