@@ -297,38 +297,27 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     // ---- 2.-3. free surface and the pressure equation at x*
     {
         PhaseTimers::Scope s(timers_, tAssembly_);
-        densityRatio_.assign(nf, 0);
         auto& surface = fluid_.template field<scalar>("freeSurface");
+        // The apparent density over its target eps_i rho0, summed while the support pairs at x* are
+        // cached for the sweeps that follow. Porous zones: water neighbours weighted by the water
+        // volume they carry relative to a lattice cell of i's medium, walls as if filled with that
+        // medium (weights exactly 1 in clear water).
+        densityRatio_.resize(nf);
+#pragma omp parallel for schedule(static)
+        for (long li = 0; li < long(nf); ++li)
+            densityRatio_[std::size_t(li)] = (porous ? volume_[std::size_t(li)] / V : 1.0) * kernel.W(0);
+        buildSupportPairs(pairs_, all_, domain, kernel, R, supportPairs_, [&](std::size_t i, unsigned j, double W) {
+            const double weight = porous && j < nf ? eps[j] * volume_[j] / (eps[i] * V) : 1.0;
+            densityRatio_[i] += weight * W;
+        });
 #pragma omp parallel for schedule(static)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
-            double ratio;
-            if (!porous)
-            {
-                double n = kernel.W(0);
-                for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
-                    n += kernel.W(disp(all_[i], all_[pairs_.neighbours[q]]).norm());
-                ratio = n / n0_;
-            }
-            else
-            {
-                // Apparent density over its target eps_i rho0: water neighbours weighted by the water
-                // volume they carry relative to a lattice cell of i's medium, walls as if filled with
-                // that medium (weights exactly 1 in clear water).
-                const double cell = eps[i] * V;
-                double n = volume_[i] / V * kernel.W(0);
-                for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
-                {
-                    const unsigned j = pairs_.neighbours[q];
-                    n += (j < nf ? eps[j] * volume_[j] / cell : 1.0) * kernel.W(disp(all_[i], all_[j]).norm());
-                }
-                ratio = n / n0_;
-            }
-            densityRatio_[i] = ratio;
-            surface[i] = ratio < settings_.freeSurfaceThreshold ? 1.0 : 0.0;
+            densityRatio_[i] /= n0_;
+            surface[i] = densityRatio_[i] < settings_.freeSurfaceThreshold ? 1.0 : 0.0;
         }
-        pinFloatingClusters(kernel, surface);
+        pinFloatingClusters(surface);
         // Rows for the water off the free surface (p = 0 there). Tried and not kept: a row for
         // every particle, the surface ones decoupled, so that the size stays and BoomerAMG keeps
         // its hierarchy between steps: over the 2D gate collapse to 1 s the kept hierarchies cost
@@ -342,30 +331,47 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         rhs_.setZero(rows);
         pressure_.resize(rows);
         const double alpha = settings_.densityRelaxation;
-        // Rows in parallel, each into its own slot of the scratch arrays (its pairs and the
-        // diagonal at most: offset begin(i) + i), then packed into the matrix's CSR arrays.
-        rowEntries_.resize(pairs_.neighbours.size() + nf);
+        // The matrix's row offsets first: a row holds its diagonal and the water neighbours that
+        // have rows, each once (the pair list visits every cell once). Then the rows in parallel,
+        // each sorted by column in its thread's buffer and written straight into the CSR arrays.
         rowLength_.assign(nf, 0);
+#pragma omp parallel for schedule(static)
+        for (long li = 0; li < long(nf); ++li)
+        {
+            const std::size_t i = std::size_t(li);
+            if (row_[i] < 0) continue;
+            int length = 1;
+            for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
+            {
+                const unsigned j = supportPairs_.neighbours[q];
+                length += int(j < nf && row_[j] >= 0);
+            }
+            rowLength_[i] = length;
+        }
+        matrix_.resize(rows, rows);
+        int* outer = matrix_.outerIndexPtr();
+        outer[0] = 0;
+        for (std::size_t i = 0; i < nf; ++i)
+            if (row_[i] >= 0) outer[row_[i] + 1] = outer[row_[i]] + rowLength_[i];
+        matrix_.resizeNonZeros(outer[rows]);
+        static thread_local std::vector<std::pair<int, double>> row;
 #pragma omp parallel for schedule(static)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
             const long ri = row_[i];
             if (ri < 0) continue;
-            std::pair<int, double>* row = rowEntries_.data() + pairs_.begin(i) + i;
-            int length = 0;
+            row.clear();
             double diagonal = 0, divergence = 0, wallFlux = 0, givenFlux = 0;
-            for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+            for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
             {
-                const unsigned j = pairs_.neighbours[q];
-                const Vector<Dim> r = disp(all_[i], all_[j]);
-                const double rn = r.norm();
-                if (rn >= R || rn == 0) continue;
-                const double dW = kernel.dWdr(rn);
-                const Vector<Dim> gradW = dW / rn * r;
+                const unsigned j = supportPairs_.neighbours[q];
+                const Vector<Dim> r = predictedDisplacement(i, j);
+                const double r2 = r.squaredNorm(), gradFactor = supportPairs_.gradFactor[q];
+                const Vector<Dim> gradW = gradFactor * r;
                 // The pair's volume: symmetric (harmonic mean) so that the matrix is; V in clear water.
                 const double Vj = volumeOf(j), Vij = Vj == volume_[i] ? Vj : 2 * Vj * volume_[i] / (Vj + volume_[i]);
-                double A = laplacianScale_ * 2 * Vij * dW * rn / (rn * rn + eta2);  // < 0
+                double A = laplacianScale_ * 2 * Vij * gradFactor * r2 / (r2 + eta2);  // < 0
                 // Porous zones: the water's continuity is div(eps u) = -d eps/dt (a particle entering
                 // a lower porosity expands its water), so the projection is div(eps kappa grad p) =
                 // rho0 (div(eps u*) + d eps/dt)/dt; the harmonic mean of the pair's eps kappa keeps the matrix
@@ -380,7 +386,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                     divergence += porous ? volume_[j] * (eps[j] * uStar_[j] - eps[i] * uStar_[i]).dot(gradW)
                                          : volume_[j] * (uStar_[j] - uStar_[i]).dot(gradW);
                     diagonal -= A;
-                    if (row_[j] >= 0) row[length++] = {int(row_[j]), A};
+                    if (row_[j] >= 0) row.emplace_back(int(row_[j]), A);
                     else if (isImposed(j) && surface[j] == 0) givenFlux += A * imposed_->pressure[j];  // Dirichlet p_j
                 }
                 else
@@ -397,37 +403,18 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 }
             }
             if (diagonal <= 0) diagonal = 1;  // isolated from other water: keep the row regular
-            row[length++] = {int(ri), diagonal};
-            // Columns in order, a periodic image of the same neighbour merged.
-            std::sort(row, row + length, [](const auto& a, const auto& b) { return a.first < b.first; });
-            int merged = 0;
-            for (int k = 0; k < length; ++k)
-                if (merged > 0 && row[merged - 1].first == row[k].first) row[merged - 1].second += row[k].second;
-                else row[merged++] = row[k];
-            rowLength_[i] = merged;
+            row.emplace_back(int(ri), diagonal);
+            std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+            for (std::size_t k = 0; k < row.size(); ++k)
+            {
+                matrix_.innerIndexPtr()[outer[ri] + long(k)] = row[k].first;
+                matrix_.valuePtr()[outer[ri] + long(k)] = row[k].second;
+            }
             // Moving grains: div(eps u) = -d eps/dt (water leaves where grains gather).
             if (porosityRate_) divergence += (*porosityRate_)[i];
             const double source = divergence / dt + (porous ? eps[i] : 1.0) * alpha * (1 - densityRatio_[i]) / (dt * dt);
             rhs_[ri] = -rho0 * source + wallFlux - givenFlux;
             pressure_[ri] = p[i];
-        }
-        matrix_.resize(rows, rows);
-        int* outer = matrix_.outerIndexPtr();
-        outer[0] = 0;
-        for (std::size_t i = 0; i < nf; ++i)
-            if (row_[i] >= 0) outer[row_[i] + 1] = outer[row_[i]] + rowLength_[i];
-        matrix_.resizeNonZeros(outer[rows]);
-#pragma omp parallel for schedule(static)
-        for (long li = 0; li < long(nf); ++li)
-        {
-            const std::size_t i = std::size_t(li);
-            if (row_[i] < 0) continue;
-            const std::pair<int, double>* row = rowEntries_.data() + pairs_.begin(i) + i;
-            for (int k = 0; k < rowLength_[i]; ++k)
-            {
-                matrix_.innerIndexPtr()[outer[row_[i]] + k] = row[k].first;
-                matrix_.valuePtr()[outer[row_[i]] + k] = row[k].second;
-            }
         }
     }
     {
@@ -492,8 +479,8 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
                 rho[i] = rho0 * (porous ? eps[i] : 1.0) * densityRatio_[i];
                 continue;
             }
-            const Vector<Dim> gradP = conservative ? conservativeGradient(kernel, i, dt, wallNormal, porous, [](std::size_t, const Vector<Dim>&) {})
-                                                   : correctedGradient(kernel, i);
+            const Vector<Dim> gradP = conservative ? conservativeGradient(i, dt, wallNormal, porous, [](std::size_t, const Vector<Dim>&) {})
+                                                   : correctedGradient(i);
             Vector<Dim> uNew = uStar_[i] - (porous ? dt * kappa_[i] : dt) / rho0 * gradP;
             // Kinematic no-penetration: within half a spacing of a wall surface, water does not
             // move further into it. The pressure condition cannot act on free-surface particles
@@ -553,25 +540,21 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
 }
 
 template<int Dim>
-template<class Kernel>
-Vector<Dim> IsphSolver<Dim>::correctedGradient(const Kernel& kernel, std::size_t i) const
+Vector<Dim> IsphSolver<Dim>::correctedGradient(std::size_t i) const
 {
     // B sum V (p_j - p_i) gradW over the water neighbours, with B = [sum V (x_j - x_i) (x) gradW]^-1
     // over the same neighbours: exact for linear pressure fields also where the support is cut by
     // the free surface or a wall.
     const std::size_t nf = fluid_.size();
     const auto& p = fluid_.template field<scalar>("p");
-    const Domain<Dim>& domain = cells_.domain();
     Vector<Dim> sum = Vector<Dim>::Zero();
     Tensor<Dim> moment = Tensor<Dim>::Zero();
-    for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+    for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
     {
-        const unsigned j = pairs_.neighbours[q];
+        const unsigned j = supportPairs_.neighbours[q];
         if (j >= nf) continue;
-        const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
-        const double rn = r.norm();
-        if (rn >= support_ || rn == 0) continue;
-        const Vector<Dim> gradW = kernel.dWdr(rn) / rn * r;
+        const Vector<Dim> r = predictedDisplacement(i, j);
+        const Vector<Dim> gradW = supportPairs_.gradFactor[q] * r;
         sum += volume_[j] * (p[j] - p[i]) * gradW;
         moment -= volume_[j] * r * gradW.transpose();
     }
@@ -584,8 +567,8 @@ Vector<Dim> IsphSolver<Dim>::correctedGradient(const Kernel& kernel, std::size_t
 }
 
 template<int Dim>
-template<class Kernel, class WallTerm>
-Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::size_t i, double dt,
+template<class WallTerm>
+Vector<Dim> IsphSolver<Dim>::conservativeGradient(std::size_t i, double dt,
                                                   const std::vector<Vector<Dim>>& wallNormal, bool porous, WallTerm&& onWall) const
 {
     // grad p_i = sum_j V (p_i + p_j) gradW_ij over water and walls: the negative adjoint of the
@@ -598,27 +581,24 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(const Kernel& kernel, std::siz
     // (+13 J on 3.7 J at a/20 by 0.72 s) and blows up; with this one it loses energy steadily.
     const std::size_t nf = fluid_.size();
     const auto& p = fluid_.template field<scalar>("p");
-    const Domain<Dim>& domain = cells_.domain();
-    const double R = support_, rho0 = settings_.rho0;
+    const double rho0 = settings_.rho0;
     Vector<Dim> gradP = Vector<Dim>::Zero(), corrected;
     bool haveCorrected = false;  // needed only beside walls
-    for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+    for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
     {
-        const unsigned j = pairs_.neighbours[q];
-        const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
-        const double rn = r.norm();
-        if (rn >= R || rn == 0) continue;
+        const unsigned j = supportPairs_.neighbours[q];
+        const Vector<Dim> r = predictedDisplacement(i, j);
         double pj, Vj = volume0_;
         if (j < nf) pj = p[j], Vj = volume_[j];
         else
         {
-            if (!haveCorrected) corrected = correctedGradient(kernel, i), haveCorrected = true;
+            if (!haveCorrected) corrected = correctedGradient(i), haveCorrected = true;
             const Vector<Dim>& n = wallNormal[j - nf];
             const Vector<Dim> tangential = corrected - corrected.dot(n) * n;
             const double k = porous ? kappa_[i] : 1.0;  // porous: kappa dp/dn stops u*.n
             pj = std::max(0.0, p[i] - r.dot(tangential) - rho0 / (k * dt) * uStar_[i].dot(n) * n.dot(r));
         }
-        const Vector<Dim> term = Vj * (p[i] + pj) * kernel.dWdr(rn) / rn * r;
+        const Vector<Dim> term = Vj * (p[i] + pj) * supportPairs_.gradFactor[q] * r;
         gradP += term;
         if (j >= nf) onWall(j - nf, term);
     }
@@ -644,15 +624,8 @@ void IsphSolver<Dim>::wallForces(std::vector<Vector<Dim>>& pressure, std::vector
     pressure.assign(nw, Vector<Dim>::Zero());
     viscous.assign(nw, Vector<Dim>::Zero());
     if (nw == 0 || lastDt_ <= 0) return;  // no walls, or no step taken yet
-    withKernel<Dim>(settings_.kernel.kernel, h_, [&](const auto& kernel) { wallForcesWith(kernel, pressure, viscous); });
-}
-
-template<int Dim>
-template<class Kernel>
-void IsphSolver<Dim>::wallForcesWith(const Kernel& kernel, std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous) const
-{
     // Serial over the water (each scatters into its walls): this runs at a function object's
-    // write times only.
+    // write times only. The pair geometry is the last step's, at the predicted positions.
     const std::size_t nf = fluid_.size();
     const auto& m = fluid_.template field<scalar>("mass");
     const auto& u = fluid_.template field<Vector<Dim>>("U");
@@ -661,24 +634,22 @@ void IsphSolver<Dim>::wallForcesWith(const Kernel& kernel, std::vector<Vector<Di
     const auto optional = [&](const char* name) { return porous && fluid_.hasField(name) ? &fluid_.template field<scalar>(name) : nullptr; };
     const std::vector<scalar>* cr = optional("addedMass");
     const std::vector<scalar>* nuFactor = optional("viscosityFactor");
-    const Domain<Dim>& domain = cells_.domain();
     const double rho0 = settings_.rho0, nu = settings_.nu, eta2 = 0.01 * h_ * h_;
-    for (std::size_t i = 0; i < nf && i < pairs_.nParticles(); ++i)
+    for (std::size_t i = 0; i < nf && i < supportPairs_.nParticles(); ++i)
     {
         if (isImposed(i)) continue;
         // The water's acceleration from a wall term is -(kappa / rho0) term: the wall gets the opposite force.
         const double k = porous ? kappa_[i] : 1.0;
-        conservativeGradient(kernel, i, lastDt_, wallNormal, porous,
+        conservativeGradient(i, lastDt_, wallNormal, porous,
                              [&](std::size_t w, const Vector<Dim>& term) { pressure[w] += m[i] * k / rho0 * term; });
         const double viscousFactor = (nuFactor ? (*nuFactor)[i] : 1.0) / (cr ? (*cr)[i] : 1.0);
-        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+        for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
         {
-            const unsigned j = pairs_.neighbours[q];
+            const unsigned j = supportPairs_.neighbours[q];
             if (j < nf) continue;
-            const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
-            const double rn = r.norm();
-            if (rn >= support_ || rn == 0) continue;
-            const double F = laplacianScale_ * kernel.dWdr(rn) * rn / (rn * rn + eta2);
+            const Vector<Dim> r = predictedDisplacement(i, j);
+            const double r2 = r.squaredNorm();
+            const double F = laplacianScale_ * supportPairs_.gradFactor[q] * r2 / (r2 + eta2);
             viscous[j - nf] -= m[i] * viscousFactor * 2 * nu * volume0_ * F * wallVelocityJump(u[i], r, j - nf);
         }
     }
@@ -688,24 +659,24 @@ template<int Dim>
 void IsphSolver<Dim>::findNearestWalls()
 {
     // Distance of each water particle at its predicted position to the nearest wall surface
-    // (through the closest wall particle's normal and distance to the true surface), from all_.
+    // (through the closest wall particle within the kernel support: its normal and distance to
+    // the true surface), from all_.
     const std::size_t nf = fluid_.size();
     nearestWall_.assign(nf, -1);
     wallGap_.assign(nf, std::numeric_limits<double>::max());
     if (!walls_) return;
     const auto& wallNormal = walls_->template field<Vector<Dim>>("wallNormal");
     const auto& wallDistance = walls_->template field<scalar>("wallDistance");
-    const Domain<Dim>& domain = cells_.domain();
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(nf); ++li)
     {
         const std::size_t i = std::size_t(li);
         double closest = std::numeric_limits<double>::max();
-        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+        for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
         {
-            const unsigned j = pairs_.neighbours[q];
+            const unsigned j = supportPairs_.neighbours[q];
             if (j < nf) continue;
-            const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
+            const Vector<Dim> r = predictedDisplacement(i, j);
             if (r.squaredNorm() < closest)
             {
                 closest = r.squaredNorm();
@@ -717,16 +688,13 @@ void IsphSolver<Dim>::findNearestWalls()
 }
 
 template<int Dim>
-template<class Kernel>
-void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scalar>& surface)
+void IsphSolver<Dim>::pinFloatingClusters(std::vector<scalar>& surface)
 {
     // Water connected (within the kernel support) to no free-surface particle has its pressure
     // defined only up to a constant: a closed or periodic box, or a lump of water resting against
     // a wall whose particles all count as interior. The pressure matrix would be singular there,
     // so the lowest-density particle of each such cluster gets p = 0.
     const std::size_t nf = fluid_.size();
-    const Domain<Dim>& domain = cells_.domain();
-    const double R = support_;
     cluster_.assign(nf, -1);
     pinned_.clear();
     std::vector<std::size_t> stack;
@@ -743,12 +711,10 @@ void IsphSolver<Dim>::pinFloatingClusters(const Kernel& kernel, std::vector<scal
             const std::size_t i = stack.back();
             stack.pop_back();
             if (densityRatio_[i] < densityRatio_[lowest]) lowest = i;
-            for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+            for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
             {
-                const unsigned j = pairs_.neighbours[q];
-                if (j >= nf) continue;
-                const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
-                if (r.norm() >= R || kernel.dWdr(r.norm()) == 0) continue;
+                const unsigned j = supportPairs_.neighbours[q];
+                if (j >= nf || supportPairs_.gradFactor[q] == 0) continue;
                 if (surface[j] > 0 || isImposed(j)) touchesSurface = true;  // both hold a given pressure
                 else if (cluster_[j] < 0)
                 {
@@ -774,22 +740,19 @@ void IsphSolver<Dim>::computeShift(const Kernel& kernel, double dt)
     const std::size_t nf = fluid_.size();
     const auto& u = fluid_.template field<Vector<Dim>>("U");
     const auto& surface = fluid_.template field<scalar>("freeSurface");
-    const Domain<Dim>& domain = cells_.domain();
-    const double R = support_, V = volume0_, Wdx = kernel.W(dx_), A = settings_.shiftingCoefficient;
+    const double V = volume0_, Wdx = kernel.W(dx_), A = settings_.shiftingCoefficient;
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(nf); ++li)
     {
         const std::size_t i = std::size_t(li);
         Vector<Dim> gradC = Vector<Dim>::Zero();
         bool nearSurface = surface[i] > 0;
-        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+        for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
         {
-            const unsigned j = pairs_.neighbours[q];
-            const Vector<Dim> r = domain.displacement(all_[i], all_[j]);
-            const double rn = r.norm();
-            if (rn >= R || rn == 0) continue;
-            const double ratio = kernel.W(rn) / Wdx;
-            gradC += (j < nf ? volume_[j] : V) * (1 + 0.2 * ratio * ratio * ratio * ratio) * kernel.dWdr(rn) / rn * r;
+            const unsigned j = supportPairs_.neighbours[q];
+            const Vector<Dim> r = predictedDisplacement(i, j);
+            const double ratio = supportPairs_.W[q] / Wdx;
+            gradC += (j < nf ? volume_[j] : V) * (1 + 0.2 * ratio * ratio * ratio * ratio) * supportPairs_.gradFactor[q] * r;
             if (j < nf && surface[j] > 0) nearSurface = true;
         }
         Vector<Dim> dr = -A * h_ * u[i].norm() * dt * gradC;

@@ -21,11 +21,12 @@
 //                 or corrected (kernel-corrected over the water neighbours: exact for linear p);
 //                 within half a spacing of a wall the velocity into the wall is removed; optional
 //                 particle shifting (Skillen et al. 2013)
-// One pair list per step (with a skin) serves every sweep; the pair loops run on the concrete
-// kernel type (no virtual calls).
+// One pair search per step (with a skin) serves every sweep: the predictor reads it at x, and the
+// sweeps after it read the pairs within the support at x*, kept with their kernel values
+// (SupportPairs). The pair loops run on the concrete kernel type (no virtual calls).
 
 #include "IsphSettings.H"
-#include "neighbours/PairList.H"
+#include "neighbours/SupportPairs.H"
 #include "particleSet/ParticleSet.H"
 #include "pressureSolvers/PressureSolver.H"
 #include "profiling/PhaseTimers.H"
@@ -113,20 +114,21 @@ public:
 private:
     template<class Kernel> void stepWith(const Kernel& kernel, double dt);
     template<class Kernel> void computeShift(const Kernel& kernel, double dt);
-    template<class Kernel> void pinFloatingClusters(const Kernel& kernel, std::vector<scalar>& surface);
+    void pinFloatingClusters(std::vector<scalar>& surface);
     Domain<Dim> searchDomain() const;
     void refuseCoincidentWater();  // stops with the first pair of water particles at one point
     // onWall(w, term) receives each wall pair's term V_w (p_i + p_w) grad W of the sum.
-    template<class Kernel, class WallTerm>
-    Vector<Dim> conservativeGradient(const Kernel& kernel, std::size_t i, double dt, const std::vector<Vector<Dim>>& wallNormal,
+    template<class WallTerm>
+    Vector<Dim> conservativeGradient(std::size_t i, double dt, const std::vector<Vector<Dim>>& wallNormal,
                                      bool porous, WallTerm&& onWall) const;
     // u_i - u_w for wall particle w at r = x_i - x_w: the water's velocity mirrored across the true
     // wall surface (Morris et al. 1997), the normal part only for slip walls.
     Vector<Dim> wallVelocityJump(const Vector<Dim>& ui, const Vector<Dim>& r, std::size_t w) const;
-    template<class Kernel>
-    void wallForcesWith(const Kernel& kernel, std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous) const;
-    template<class Kernel> Vector<Dim> correctedGradient(const Kernel& kernel, std::size_t i) const;
+    Vector<Dim> correctedGradient(std::size_t i) const;
     void findNearestWalls();
+    // x*_i - x*_j, the pair's displacement at the predicted positions (all_), for the sweeps over
+    // supportPairs_.
+    Vector<Dim> predictedDisplacement(std::size_t i, std::size_t j) const { return cells_.domain().displacement(all_[i], all_[j]); }
     bool isImposed(std::size_t i) const { return imposed_ && imposed_->imposed[i]; }
 
     ParticleSet<Dim>& fluid_;
@@ -156,10 +158,10 @@ private:
     std::vector<int> cluster_;    // water cluster of each particle (-1: free surface)
     std::vector<char> pinned_;     // per cluster: touches no free surface, one particle pinned
     std::vector<double> wallGap_;
-    std::vector<std::pair<int, double>> rowEntries_;  // the pressure matrix's rows before packing
-    std::vector<int> rowLength_;
+    std::vector<int> rowLength_;  // of the pressure matrix, by water particle
     CellList<Dim> cells_;
-    PairList pairs_;
+    PairList pairs_;                 // at the step's start, within 1.1 support radii
+    SupportPairs<Dim> supportPairs_;  // of pairs_, within the support at the predicted positions
     SparseMatrix matrix_;
     VectorX rhs_, pressure_;
 };
