@@ -1,6 +1,8 @@
 #include "PairList.H"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -9,26 +11,108 @@
 namespace sphdem
 {
 
+namespace
+{
+// The candidates of one cell's queries: the particles of the cells around it, their coordinates
+// gathered into one contiguous array per direction (so the distance loops run over unit-stride
+// memory and vectorise), with the squared distances of the query at hand.
+template<int Dim>
+struct Candidates
+{
+    std::vector<unsigned> index;
+    std::array<std::vector<double>, Dim> coordinate;
+    std::vector<double> distance2;
+
+    void gather(const CellList<Dim>& cells, const std::vector<Vector<Dim>>& target, const std::array<long, Dim>& cell)
+    {
+        index.clear();
+        const auto& cellStart = cells.cellStart();
+        const auto& members = cells.particles();
+        cells.forNeighbourCells(cell, [&](long c) {
+            index.insert(index.end(), members.begin() + cellStart[std::size_t(c)], members.begin() + cellStart[std::size_t(c) + 1]);
+        });
+        for (int k = 0; k < Dim; ++k)
+        {
+            coordinate[k].resize(index.size());
+            for (std::size_t m = 0; m < index.size(); ++m) coordinate[k][m] = target[index[m]][k];
+        }
+        distance2.resize(index.size());
+    }
+
+    // Appends to `out` the candidates closer to x than sqrt(r2) (other than `self`), in order.
+    void select(const Vector<Dim>& x, const Domain<Dim>& domain, double r2, unsigned self, std::vector<unsigned>& out)
+    {
+        const std::size_t n = index.size();
+        double* d2 = distance2.data();
+        for (std::size_t m = 0; m < n; ++m) d2[m] = 0;
+        for (int k = 0; k < Dim; ++k)
+        {
+            const double* c = coordinate[k].data();
+            const double xk = x[k];
+            if (domain.periodic[k])
+            {
+                const double L = domain.upper[k] - domain.lower[k], invL = 1 / L;
+                for (std::size_t m = 0; m < n; ++m)
+                {
+                    double d = xk - c[m];
+                    d -= L * std::nearbyint(d * invL);  // the minimum image
+                    d2[m] += d * d;
+                }
+            }
+            else
+                for (std::size_t m = 0; m < n; ++m) d2[m] += (xk - c[m]) * (xk - c[m]);
+        }
+        // Branch-free compaction: about one candidate in seven is a neighbour, a branch on each
+        // would mostly mispredict.
+        const std::size_t before = out.size();
+        out.resize(before + n);
+        unsigned* o = out.data() + before;
+        std::size_t found = 0;
+        for (std::size_t m = 0; m < n; ++m)
+        {
+            o[found] = index[m];
+            found += std::size_t(d2[m] < r2 && index[m] != self);
+        }
+        out.resize(before + found);
+    }
+};
+}  // namespace
+
 template<int Dim>
 void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vector<Dim>>& target,
                    const CellList<Dim>& cells, double radius, bool sameSet, PairList& pairs)
 {
     const std::size_t n = query.size();
     const double r2 = radius * radius;
-    const Domain<Dim>& domain = cells.domain();
-    const auto& cellStart = cells.cellStart();
-    const auto& members = cells.particles();
+    constexpr unsigned none = ~0u;
+
+    // The queries binned into the same cells (a counting sort), so that each cell's candidates
+    // are gathered once for all the queries in it.
+    const std::size_t nCells = cells.nCells();
+    pairs.queryCell.resize(n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < long(n); ++i) pairs.queryCell[std::size_t(i)] = unsigned(cells.cellOf(query[std::size_t(i)]));
+    pairs.queryStart.assign(nCells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++pairs.queryStart[pairs.queryCell[i] + 1];
+    for (std::size_t c = 0; c < nCells; ++c) pairs.queryStart[c + 1] += pairs.queryStart[c];
+    pairs.queriesByCell.resize(n);
+    {
+        std::vector<unsigned>& fill = pairs.counts;  // the fill position of each cell, for now
+        fill.assign(pairs.queryStart.begin(), pairs.queryStart.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) pairs.queriesByCell[fill[pairs.queryCell[i]]++] = unsigned(i);
+    }
+
+    // Each thread takes a contiguous range of the binned queries and fills its own buffer, kept
+    // across calls; then the offsets are summed and each thread copies its neighbours into place.
+    static thread_local std::vector<unsigned> buffer;
+    static thread_local Candidates<Dim> candidates;
     pairs.offsets.resize(n + 1);
     pairs.counts.resize(n);
-
-    // Each thread fills its own contiguous block of particles into a buffer kept across calls,
-    // then the blocks are concatenated: one distance test per candidate, no atomics.
-    static thread_local std::vector<unsigned> buffer;
+    pairs.bufferStart.resize(n);
     int nThreads = 1;
 #ifdef _OPENMP
     nThreads = omp_get_max_threads();
 #endif
-    std::vector<std::size_t> blockSize(std::size_t(nThreads) + 1, 0);
 #pragma omp parallel num_threads(nThreads)
     {
         int t = 0;
@@ -38,37 +122,32 @@ void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vect
         const std::size_t first = n * std::size_t(t) / std::size_t(nThreads);
         const std::size_t last = n * std::size_t(t + 1) / std::size_t(nThreads);
         buffer.clear();
-        for (std::size_t i = first; i < last; ++i)
+        unsigned gathered = none;
+        for (std::size_t k = first; k < last; ++k)
         {
-            const Vector<Dim>& xi = query[i];
-            const std::size_t before = buffer.size();
-            cells.forNeighbourCells(cells.cellCoordinates(xi), [&](long c) {
-                for (unsigned k = cellStart[std::size_t(c)]; k < cellStart[std::size_t(c) + 1]; ++k)
-                {
-                    const unsigned j = members[k];
-                    if (sameSet && j == i) continue;
-                    const Vector<Dim> d = domain.displacement(xi, target[j]);
-                    if (d.squaredNorm() < r2) buffer.push_back(j);
-                }
-            });
-            pairs.counts[i] = unsigned(buffer.size() - before);
+            const unsigned i = pairs.queriesByCell[k];
+            if (pairs.queryCell[i] != gathered)
+            {
+                gathered = pairs.queryCell[i];
+                candidates.gather(cells, target, cells.cellCoordinates(query[i]));
+            }
+            pairs.bufferStart[i] = buffer.size();
+            candidates.select(query[i], cells.domain(), r2, sameSet ? i : none, buffer);
+            pairs.counts[i] = unsigned(buffer.size() - pairs.bufferStart[i]);
         }
-        blockSize[std::size_t(t) + 1] = buffer.size();
 #pragma omp barrier
 #pragma omp single
         {
-            for (int b = 0; b < nThreads; ++b) blockSize[std::size_t(b) + 1] += blockSize[std::size_t(b)];
-            pairs.neighbours.resize(blockSize[std::size_t(nThreads)]);
+            pairs.offsets[0] = 0;
+            for (std::size_t i = 0; i < n; ++i) pairs.offsets[i + 1] = pairs.offsets[i] + pairs.counts[i];
+            pairs.neighbours.resize(pairs.offsets[n]);
         }
-        std::copy(buffer.begin(), buffer.end(), pairs.neighbours.begin() + long(blockSize[std::size_t(t)]));
-        std::size_t offset = blockSize[std::size_t(t)];
-        for (std::size_t i = first; i < last; ++i)
+        for (std::size_t k = first; k < last; ++k)
         {
-            pairs.offsets[i] = offset;
-            offset += pairs.counts[i];
+            const unsigned i = pairs.queriesByCell[k];
+            std::copy_n(buffer.begin() + long(pairs.bufferStart[i]), pairs.counts[i], pairs.neighbours.begin() + long(pairs.offsets[i]));
         }
     }
-    pairs.offsets[n] = pairs.neighbours.size();
 }
 
 void transposePairs(const PairList& pairs, std::size_t first, std::size_t n, PairList& out)

@@ -15,7 +15,11 @@ struct PairList
 {
     std::vector<std::size_t> offsets{0};
     std::vector<unsigned> neighbours;
-    std::vector<unsigned> counts;  // scratch of the builder, kept to avoid allocation per step
+    // Scratch of the builder, kept to avoid allocation per step: each query's neighbour count,
+    // where they start in its thread's buffer, and the queries binned by cell.
+    std::vector<unsigned> counts;
+    std::vector<std::size_t> bufferStart;
+    std::vector<unsigned> queryCell, queryStart, queriesByCell;
 
     std::size_t nParticles() const { return offsets.size() - 1; }
     std::size_t nPairs() const { return neighbours.size(); }
@@ -24,7 +28,9 @@ struct PairList
 };
 
 // Pairs (i, j) with |x_i - x_j| < radius between the query positions and the particles in
-// `cells` (built from `target`). With `sameSet` the pair (i, i) is left out.
+// `cells` (built from `target`). With `sameSet` the pair (i, i) is left out. The neighbours of i
+// are listed cell by cell in the order CellList::forNeighbourCells visits them, ascending within
+// a cell.
 template<int Dim>
 void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vector<Dim>>& target,
                    const CellList<Dim>& cells, double radius, bool sameSet, PairList& pairs);
