@@ -354,13 +354,14 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
         for (std::size_t i = 0; i < nf; ++i)
             if (row_[i] >= 0) outer[row_[i] + 1] = outer[row_[i]] + rowLength_[i];
         matrix_.resizeNonZeros(outer[rows]);
-        static thread_local std::vector<std::pair<int, double>> row;
+        static thread_local std::vector<std::pair<int, double>> threadRow;
 #pragma omp parallel for schedule(static)
         for (long li = 0; li < long(nf); ++li)
         {
             const std::size_t i = std::size_t(li);
             const long ri = row_[i];
             if (ri < 0) continue;
+            std::vector<std::pair<int, double>>& row = threadRow;  // bound once: each thread_local use is a call
             row.clear();
             double diagonal = 0, divergence = 0, wallFlux = 0, givenFlux = 0;
             for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)

@@ -104,8 +104,8 @@ void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vect
 
     // Each thread takes a contiguous range of the binned queries and fills its own buffer, kept
     // across calls; then the offsets are summed and each thread copies its neighbours into place.
-    static thread_local std::vector<unsigned> buffer;
-    static thread_local Candidates<Dim> candidates;
+    static thread_local std::vector<unsigned> threadBuffer;
+    static thread_local Candidates<Dim> threadCandidates;
     pairs.offsets.resize(n + 1);
     pairs.counts.resize(n);
     pairs.bufferStart.resize(n);
@@ -121,6 +121,9 @@ void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vect
 #endif
         const std::size_t first = n * std::size_t(t) / std::size_t(nThreads);
         const std::size_t last = n * std::size_t(t + 1) / std::size_t(nThreads);
+        // (bound once: each use of a thread_local in a shared library is a call)
+        std::vector<unsigned>& buffer = threadBuffer;
+        Candidates<Dim>& candidates = threadCandidates;
         buffer.clear();
         unsigned gathered = none;
         for (std::size_t k = first; k < last; ++k)
