@@ -4,7 +4,9 @@
 #  1. STREAM triad, 1 and 2 threads: the machine's memory bandwidth.
 #  2. ISPH pair sweeps, 3D still water (about 110k water particles, h = 1.3 dx: 73 neighbours in
 #     the kernel support): particle-updates per second per core of each phase made of pair
-#     sweeps (predictor, pressure assembly, corrector; target >= 1 M).
+#     sweeps (predictor, pressure assembly, corrector; target >= 1 M), and of the neighbour
+#     search. Steady steps: a run of 1 step is subtracted from a run of 11, so the first step's
+#     allocation (hundreds of MB touched for the first time) is left out.
 #  3. The pressure solve of the same block with PCG(diagonal) (JacobiPcgSolver): the bytes one
 #     iteration moves (the matrix, 12 bytes per non-zero with its 4-byte column, and its 4-byte
 #     row offsets; p read and q written by the product; x, p, r, q and the inverse diagonal read
@@ -39,16 +41,23 @@ c="$work/block"
 stillWaterBlock "$c" 3 110000
 "$bin/sphdemDictionary" "$c/system/fvSolution" -entry solvers/p/solver -set PCG > /dev/null
 "$bin/sphdemDictionary" "$c/system/fvSolution" -entry solvers/p/preconditioner -set diagonal > /dev/null
+steps=10
+iterations() { awk 'match($0, /No Iterations [0-9]+/) { s += substr($0, RSTART + 14, RLENGTH - 14) } END { print s }' "$1"; }
+for t in 1 2; do
+    for k in 1 $((steps + 1)); do
+        setSteps "$c" $k
+        (cd "$c" && rm -rf VTK [1-9]* 0.0* && OMP_NUM_THREADS=$t "$bin/isphDem" > log.$t.$k 2>&1) \
+            || { echo "isphDem failed on the 3D block; the end of its log:" >&2; tail -5 "$c/log.$t.$k" >&2; exit 1; }
+    done
+done
 echo "| threads | water | pairs per particle | phase | s per step | M particle-updates/s per core | target 1 M |"
 echo "|---|---|---|---|---|---|---|"
 for t in 1 2; do
-    (cd "$c" && rm -rf VTK [1-9]* 0.0* && OMP_NUM_THREADS=$t "$bin/isphDem" > log.$t 2>&1) \
-        || { echo "isphDem failed on the 3D block; the end of its log:" >&2; tail -5 "$c/log.$t" >&2; exit 1; }
-    n=$(awk '/^Stabilized ISPH/ {print $3}' "$c/log.$t")
-    pairs=$(awk '/^Neighbour pairs/ {print $3}' "$c/log.$t")
-    steps=$(grep -c '^Time = ' "$c/log.$t")
+    first="$c/log.$t.1" long="$c/log.$t.$((steps + 1))"
+    n=$(awk '/^Stabilized ISPH/ {print $3}' "$long")
+    pairs=$(awk '/^Neighbour pairs/ {print $3}' "$long")
     for phase in "neighbour search" predictor "pressure assembly" corrector; do
-        s=$(phaseSeconds "$c/log.$t" "$phase")
+        s=$(awk -v a="$(phaseSeconds "$long" "$phase")" -v b="$(phaseSeconds "$first" "$phase")" 'BEGIN { print a - b }')
         awk -v t=$t -v n="$n" -v p="$pairs" -v ph="$phase" -v s="$s" -v k="$steps" 'BEGIN {
             rate = n * k / s / t / 1e6
             printf "| %d | %d | %.1f | %s | %.3f | %.2f | %s |\n", t, n, p, ph, s / k, rate, (rate >= 1 ? "met" : "not met") }'
@@ -58,17 +67,16 @@ echo
 echo "| threads | rows | non-zeros per row | iterations per solve | ms per iteration | GB/s moved | STREAM GB/s | share | target 50% |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for t in 1 2; do
-    log="$c/log.$t"
-    rows=$(awk '/^Neighbour pairs/ {print $9}' "$log")
-    nzr=$(awk '/^Neighbour pairs/ {print $11}' "$log")
-    its=$(awk 'match($0, /No Iterations [0-9]+/) { s += substr($0, RSTART + 14, RLENGTH - 14); k++ } END { print s / k }' "$log")
-    solves=$(grep -c 'No Iterations' "$log" || true)
-    s=$(phaseSeconds "$log" "pressure solve")
-    awk -v t=$t -v r="$rows" -v z="$nzr" -v i="$its" -v k="$solves" -v s="$s" -v st="${stream[$t]}" 'BEGIN {
+    first="$c/log.$t.1" long="$c/log.$t.$((steps + 1))"
+    rows=$(awk '/^Neighbour pairs/ {print $9}' "$long")
+    nzr=$(awk '/^Neighbour pairs/ {print $11}' "$long")
+    its=$(( $(iterations "$long") - $(iterations "$first") ))
+    s=$(awk -v a="$(phaseSeconds "$long" "pressure solve")" -v b="$(phaseSeconds "$first" "pressure solve")" 'BEGIN { print a - b }')
+    awk -v t=$t -v r="$rows" -v z="$nzr" -v i="$its" -v k="$steps" -v s="$s" -v st="${stream[$t]}" 'BEGIN {
         bytes = r * (12 * z + 4 + 16 + 64 + 24)   # matrix, offsets; product, update, direction
-        per = s / (k * i)
+        per = s / i
         gbs = bytes / per / 1e9
-        printf "| %d | %d | %.1f | %.0f | %.3f | %.1f | %.1f | %.0f%% | %s |\n", t, r, z, i, 1e3 * per, gbs, st, 100 * gbs / st, (gbs >= 0.5 * st ? "met" : "not met") }'
+        printf "| %d | %d | %.1f | %.0f | %.3f | %.1f | %.1f | %.0f%% | %s |\n", t, r, z, i / k, 1e3 * per, gbs, st, 100 * gbs / st, (gbs >= 0.5 * st ? "met" : "not met") }'
 done
 
 echo; echo "## 4. DEM against LAMMPS (the same grains; benchmarkDem and lammpsGranular.sh)"
