@@ -155,24 +155,53 @@ void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vect
 
 void transposePairs(const PairList& pairs, std::size_t first, std::size_t n, PairList& out)
 {
-    out.counts.assign(n, 0);
-    for (unsigned j : pairs.neighbours)
-        if (j >= first && j - first < n) ++out.counts[j - first];
+    // Each thread counts, then fills, the pairs of its own contiguous range of queries; thread t's
+    // entries under k follow those of threads before it, so every list stays ascending in i and the
+    // result is the same on any number of threads.
+    const std::size_t nq = pairs.nParticles();
+    int nThreads = 1;
+#ifdef _OPENMP
+    nThreads = omp_get_max_threads();
+#endif
+    std::vector<std::size_t>& slot = out.bufferStart;  // per thread and k: its count, then its fill position
+    slot.assign(std::size_t(nThreads) * n, 0);
     out.offsets.resize(n + 1);
-    out.offsets[0] = 0;
-    for (std::size_t k = 0; k < n; ++k) out.offsets[k + 1] = out.offsets[k] + out.counts[k];
-    out.neighbours.resize(out.offsets[n]);
-    std::fill(out.counts.begin(), out.counts.end(), 0u);  // now the fill position of each k
-    for (std::size_t i = 0; i < pairs.nParticles(); ++i)
-        for (std::size_t q = pairs.begin(i); q < pairs.end(i); ++q)
+    const auto inRange = [&](unsigned j) { return j >= first && j - first < n; };
+#pragma omp parallel num_threads(nThreads)
+    {
+        int t = 0;
+#ifdef _OPENMP
+        t = omp_get_thread_num();
+#endif
+        const std::size_t begin = nq * std::size_t(t) / std::size_t(nThreads);
+        const std::size_t end = nq * std::size_t(t + 1) / std::size_t(nThreads);
+        std::size_t* mine = slot.data() + std::size_t(t) * n;
+        for (std::size_t q = pairs.offsets[begin]; q < pairs.offsets[end]; ++q)
+            if (inRange(pairs.neighbours[q])) ++mine[pairs.neighbours[q] - first];
+#pragma omp barrier
+#pragma omp single
         {
-            const unsigned j = pairs.neighbours[q];
-            if (j >= first && j - first < n)
+            std::size_t position = 0;
+            for (std::size_t k = 0; k < n; ++k)
             {
-                const std::size_t k = j - first;
-                out.neighbours[out.offsets[k] + out.counts[k]++] = unsigned(i);
+                out.offsets[k] = position;
+                for (int s = 0; s < nThreads; ++s)
+                {
+                    const std::size_t count = slot[std::size_t(s) * n + k];
+                    slot[std::size_t(s) * n + k] = position;
+                    position += count;
+                }
             }
+            out.offsets[n] = position;
+            out.neighbours.resize(position);
         }
+        for (std::size_t i = begin; i < end; ++i)
+            for (std::size_t q = pairs.begin(i); q < pairs.end(i); ++q)
+            {
+                const unsigned j = pairs.neighbours[q];
+                if (inRange(j)) out.neighbours[mine[j - first]++] = unsigned(i);
+            }
+    }
 }
 
 template void buildPairList<2>(const std::vector<Vector<2>>&, const std::vector<Vector<2>>&, const CellList<2>&,

@@ -15,8 +15,9 @@ struct PairList
 {
     std::vector<std::size_t> offsets{0};
     std::vector<unsigned> neighbours;
-    // Scratch of the builder, kept to avoid allocation per step: each query's neighbour count,
-    // where they start in its thread's buffer, and the queries binned by cell.
+    // Scratch of the builders, kept to avoid allocation per step: each query's neighbour count,
+    // where they start in its thread's buffer (transposePairs: each thread's fill positions), and
+    // the queries binned by cell.
     std::vector<unsigned> counts;
     std::vector<std::size_t> bufferStart;
     std::vector<unsigned> queryCell, queryStart, queriesByCell;
