@@ -2,7 +2,8 @@
 // directions, within one set and between two sets. Pair sets must be identical (no tolerance:
 // a missed or extra pair is a bug).
 
-#include "neighbours/PairList.H"
+#include "kernels/Kernels.H"
+#include "neighbours/SupportPairs.H"
 #include "particleSet/ParticleSet.H"
 
 #include <gtest/gtest.h>
@@ -149,4 +150,63 @@ TEST(NeighbourSearch, transposedPairsAreTheReverseSearch)
         std::sort(b.begin(), b.end());
         ASSERT_EQ(a, b) << "grain " << g;
     }
+}
+
+// ISPH searches once per step with a 10% skin, then keeps the pairs within the support at the
+// predicted positions with their kernel values. After a move smaller than half the skin those
+// must be exactly the pairs a search at the new positions finds, with W and dW/dr / r of the
+// kernel (to round-off), each reported once to the caller.
+TEST(NeighbourSearch, supportPairsAreTheSearchAtTheMovedPositions)
+{
+    Domain<3> domain;
+    domain.lower.setConstant(0);
+    domain.upper.setConstant(1);
+    domain.periodic = {true, false, false};
+    const double support = 0.1, skin = 0.1 * support;
+    const WendlandC2<3> kernel(support / WendlandC2<3>::supportRatio);
+    const auto x = randomPoints<3>(4000, domain, 5);
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> step(-0.25 * skin / std::sqrt(3.0), 0.25 * skin / std::sqrt(3.0));
+    std::vector<Vector<3>> moved(x);
+    for (auto& p : moved)
+    {
+        for (int k = 0; k < 3; ++k) p[k] += step(rng);
+        domain.wrap(p);
+    }
+    CellList<3> cells;
+    cells.build(x, support + skin, domain);
+    PairList candidates;
+    buildPairList(x, x, cells, support + skin, true, candidates);
+    SupportPairs<3> pairs;
+    std::vector<double> reportedW(x.size(), 0.0);
+    std::vector<int> reports(x.size(), 0);
+    buildSupportPairs(candidates, moved, domain, kernel, support, pairs, [&](std::size_t i, unsigned, double W) {
+        reportedW[i] += W;
+        ++reports[i];
+    });
+
+    std::size_t total = 0;
+    ASSERT_EQ(pairs.nParticles(), x.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        std::set<unsigned> expected;
+        for (std::size_t j = 0; j < x.size(); ++j)
+            if (j != i && domain.displacement(moved[i], moved[j]).norm() < support) expected.insert(unsigned(j));
+        std::set<unsigned> found;
+        double sumW = 0;
+        for (std::size_t q = pairs.begin(i); q < pairs.end(i); ++q)
+        {
+            const unsigned j = pairs.neighbours[q];
+            found.insert(j);
+            const double r = domain.displacement(moved[i], moved[j]).norm();
+            EXPECT_NEAR(pairs.W[q], kernel.W(r), 1e-12 * kernel.W(0));
+            EXPECT_NEAR(pairs.gradFactor[q], kernel.dWdr(r) / r, 1e-9 * std::abs(kernel.dWdr(0.5 * support) / (0.5 * support)));
+            sumW += pairs.W[q];
+        }
+        ASSERT_EQ(found, expected) << "particle " << i;
+        EXPECT_EQ(std::size_t(reports[i]), pairs.end(i) - pairs.begin(i));
+        EXPECT_DOUBLE_EQ(reportedW[i], sumW);
+        total += expected.size();
+    }
+    EXPECT_GT(total, 10 * x.size()) << "the test must exercise real neighbourhoods";
 }
