@@ -695,39 +695,45 @@ void IsphSolver<Dim>::pinFloatingClusters(std::vector<scalar>& surface)
     // defined only up to a constant: a closed or periodic box, or a lump of water resting against
     // a wall whose particles all count as interior. The pressure matrix would be singular there,
     // so the lowest-density particle of each such cluster gets p = 0.
+    // The clusters are the components of the interior water's pairs, united on all threads; each
+    // is numbered by its smallest member, in ascending order, whatever the thread count.
     const std::size_t nf = fluid_.size();
+    const auto interior = [&](std::size_t i) { return surface[i] == 0 && !isImposed(i); };
+    clusters_.reset(nf);
+    touchesSurface_.assign(nf, 0);
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < long(nf); ++li)
+    {
+        const std::size_t i = std::size_t(li);
+        if (!interior(i)) continue;
+        for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
+        {
+            const unsigned j = supportPairs_.neighbours[q];
+            if (j >= nf || supportPairs_.gradFactor[q] == 0) continue;
+            if (!interior(j)) touchesSurface_[i] = 1;  // both hold a given pressure
+            else if (j > i) clusters_.unite(unsigned(i), j);
+        }
+    }
     cluster_.assign(nf, -1);
     pinned_.clear();
-    std::vector<std::size_t> stack;
-    int next = 0;
-    for (std::size_t start = 0; start < nf; ++start)
+    lowestInCluster_.clear();
+    for (std::size_t i = 0; i < nf; ++i)
     {
-        if (surface[start] > 0 || isImposed(start) || cluster_[start] >= 0) continue;
-        bool touchesSurface = false;
-        std::size_t lowest = start;
-        stack.assign(1, start);
-        cluster_[start] = next;
-        while (!stack.empty())
+        if (!interior(i)) continue;
+        const unsigned root = clusters_.find(unsigned(i));
+        if (root == i)
         {
-            const std::size_t i = stack.back();
-            stack.pop_back();
-            if (densityRatio_[i] < densityRatio_[lowest]) lowest = i;
-            for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
-            {
-                const unsigned j = supportPairs_.neighbours[q];
-                if (j >= nf || supportPairs_.gradFactor[q] == 0) continue;
-                if (surface[j] > 0 || isImposed(j)) touchesSurface = true;  // both hold a given pressure
-                else if (cluster_[j] < 0)
-                {
-                    cluster_[j] = next;
-                    stack.push_back(j);
-                }
-            }
+            cluster_[i] = int(pinned_.size());
+            pinned_.push_back(1);
+            lowestInCluster_.push_back(i);
         }
-        if (!touchesSurface) surface[lowest] = 1;
-        pinned_.push_back(!touchesSurface);
-        ++next;
+        const std::size_t c = std::size_t(cluster_[root]);  // root <= i: numbered already
+        cluster_[i] = int(c);
+        if (touchesSurface_[i]) pinned_[c] = 0;
+        if (densityRatio_[i] < densityRatio_[lowestInCluster_[c]]) lowestInCluster_[c] = i;
     }
+    for (std::size_t c = 0; c < pinned_.size(); ++c)
+        if (pinned_[c]) surface[lowestInCluster_[c]] = 1;
 }
 
 template<int Dim>

@@ -27,6 +27,7 @@
 
 #include "IsphSettings.H"
 #include "neighbours/SupportPairs.H"
+#include "parallel/ConcurrentUnionFind.H"
 #include "particleSet/ParticleSet.H"
 #include "pressureSolvers/PressureSolver.H"
 #include "profiling/PhaseTimers.H"
@@ -157,6 +158,9 @@ private:
     std::vector<long> row_, nearestWall_;  // row_: the pressure row of each water particle (-1: free surface)
     std::vector<int> cluster_;    // water cluster of each particle (-1: free surface)
     std::vector<char> pinned_;     // per cluster: touches no free surface, one particle pinned
+    ConcurrentUnionFind clusters_;
+    std::vector<char> touchesSurface_;       // per particle: a neighbour holds a given pressure
+    std::vector<std::size_t> lowestInCluster_;  // per cluster: its lowest-density particle
     std::vector<double> wallGap_;
     std::vector<int> rowLength_;  // of the pressure matrix, by water particle
     CellList<Dim> cells_;
