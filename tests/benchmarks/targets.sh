@@ -43,6 +43,8 @@ stillWaterBlock "$c" 3 110000
 "$bin/sphdemDictionary" "$c/system/fvSolution" -entry solvers/p/preconditioner -set diagonal > /dev/null
 steps=10
 iterations() { awk 'match($0, /No Iterations [0-9]+/) { s += substr($0, RSTART + 14, RLENGTH - 14) } END { print s }' "$1"; }
+# steadySeconds first long phase: the phase's seconds in the long run's steps after the first
+steadySeconds() { awk -v a="$(phaseSeconds "$2" "$3")" -v b="$(phaseSeconds "$1" "$3")" 'BEGIN { print a - b }'; }
 for t in 1 2; do
     for k in 1 $((steps + 1)); do
         setSteps "$c" $k
@@ -57,7 +59,7 @@ for t in 1 2; do
     n=$(awk '/^Stabilized ISPH/ {print $3}' "$long")
     pairs=$(awk '/^Neighbour pairs/ {print $3}' "$long")
     for phase in "neighbour search" predictor "pressure assembly" corrector; do
-        s=$(awk -v a="$(phaseSeconds "$long" "$phase")" -v b="$(phaseSeconds "$first" "$phase")" 'BEGIN { print a - b }')
+        s=$(steadySeconds "$first" "$long" "$phase")
         awk -v t=$t -v n="$n" -v p="$pairs" -v ph="$phase" -v s="$s" -v k="$steps" 'BEGIN {
             rate = n * k / s / t / 1e6
             printf "| %d | %d | %.1f | %s | %.3f | %.2f | %s |\n", t, n, p, ph, s / k, rate, (rate >= 1 ? "met" : "not met") }'
@@ -71,7 +73,7 @@ for t in 1 2; do
     rows=$(awk '/^Neighbour pairs/ {print $9}' "$long")
     nzr=$(awk '/^Neighbour pairs/ {print $11}' "$long")
     its=$(( $(iterations "$long") - $(iterations "$first") ))
-    s=$(awk -v a="$(phaseSeconds "$long" "pressure solve")" -v b="$(phaseSeconds "$first" "pressure solve")" 'BEGIN { print a - b }')
+    s=$(steadySeconds "$first" "$long" "pressure solve")
     awk -v t=$t -v r="$rows" -v z="$nzr" -v i="$its" -v k="$steps" -v s="$s" -v st="${stream[$t]}" 'BEGIN {
         bytes = r * (12 * z + 4 + 16 + 64 + 24)   # matrix, offsets; product, update, direction
         per = s / i

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -13,6 +14,25 @@ namespace sphdem
 
 namespace
 {
+int threadCount()
+{
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
+// The contiguous block [first, last) of n items that the calling thread of `nThreads` takes.
+std::pair<std::size_t, std::size_t> threadBlock(std::size_t n, int nThreads)
+{
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    return {n * std::size_t(t) / std::size_t(nThreads), n * std::size_t(t + 1) / std::size_t(nThreads)};
+}
+
 // The candidates of one cell's queries: the particles of the cells around it, their coordinates
 // gathered into one contiguous array per direction (so the distance loops run over unit-stride
 // memory and vectorise), with the squared distances of the query at hand.
@@ -109,18 +129,10 @@ void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vect
     pairs.offsets.resize(n + 1);
     pairs.counts.resize(n);
     pairs.bufferStart.resize(n);
-    int nThreads = 1;
-#ifdef _OPENMP
-    nThreads = omp_get_max_threads();
-#endif
+    const int nThreads = threadCount();
 #pragma omp parallel num_threads(nThreads)
     {
-        int t = 0;
-#ifdef _OPENMP
-        t = omp_get_thread_num();
-#endif
-        const std::size_t first = n * std::size_t(t) / std::size_t(nThreads);
-        const std::size_t last = n * std::size_t(t + 1) / std::size_t(nThreads);
+        const auto [first, last] = threadBlock(n, nThreads);
         // (bound once: each use of a thread_local in a shared library is a call)
         std::vector<unsigned>& buffer = threadBuffer;
         Candidates<Dim>& candidates = threadCandidates;
@@ -159,22 +171,18 @@ void transposePairs(const PairList& pairs, std::size_t first, std::size_t n, Pai
     // entries under k follow those of threads before it, so every list stays ascending in i and the
     // result is the same on any number of threads.
     const std::size_t nq = pairs.nParticles();
-    int nThreads = 1;
-#ifdef _OPENMP
-    nThreads = omp_get_max_threads();
-#endif
+    const int nThreads = threadCount();
     std::vector<std::size_t>& slot = out.bufferStart;  // per thread and k: its count, then its fill position
     slot.assign(std::size_t(nThreads) * n, 0);
     out.offsets.resize(n + 1);
     const auto inRange = [&](unsigned j) { return j >= first && j - first < n; };
 #pragma omp parallel num_threads(nThreads)
     {
+        const auto [begin, end] = threadBlock(nq, nThreads);
         int t = 0;
 #ifdef _OPENMP
         t = omp_get_thread_num();
 #endif
-        const std::size_t begin = nq * std::size_t(t) / std::size_t(nThreads);
-        const std::size_t end = nq * std::size_t(t + 1) / std::size_t(nThreads);
         std::size_t* mine = slot.data() + std::size_t(t) * n;
         for (std::size_t q = pairs.offsets[begin]; q < pairs.offsets[end]; ++q)
             if (inRange(pairs.neighbours[q])) ++mine[pairs.neighbours[q] - first];
