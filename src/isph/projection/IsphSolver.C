@@ -624,7 +624,9 @@ void IsphSolver<Dim>::wallForces(std::vector<Vector<Dim>>& pressure, std::vector
     const std::size_t nw = walls_ ? walls_->size() : 0;
     pressure.assign(nw, Vector<Dim>::Zero());
     viscous.assign(nw, Vector<Dim>::Zero());
-    if (nw == 0 || lastDt_ <= 0) return;  // no walls, or no step taken yet
+    // No walls, no step taken yet, or water added or removed since the step (its pairs would
+    // name other particles): no forces.
+    if (nw == 0 || lastDt_ <= 0 || supportPairs_.nParticles() != fluid_.size()) return;
     // Serial over the water (each scatters into its walls): this runs at a function object's
     // write times only. The pair geometry is the last step's, at the predicted positions.
     const std::size_t nf = fluid_.size();
@@ -636,7 +638,7 @@ void IsphSolver<Dim>::wallForces(std::vector<Vector<Dim>>& pressure, std::vector
     const std::vector<scalar>* cr = optional("addedMass");
     const std::vector<scalar>* nuFactor = optional("viscosityFactor");
     const double rho0 = settings_.rho0, nu = settings_.nu, eta2 = 0.01 * h_ * h_;
-    for (std::size_t i = 0; i < nf && i < supportPairs_.nParticles(); ++i)
+    for (std::size_t i = 0; i < nf; ++i)
     {
         if (isImposed(i)) continue;
         // The water's acceleration from a wall term is -(kappa / rho0) term: the wall gets the opposite force.

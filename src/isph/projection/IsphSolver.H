@@ -105,7 +105,7 @@ public:
 
     // The water's force on each wall particle in the last step [N; 2D N/m]: the reaction of the
     // pair terms the water felt from it, so the walls' total balances the water's momentum
-    // (imposed water feels no force, so it gives none).
+    // (imposed water feels no force, so it gives none; zero if water was added or removed since).
     // Pressure: the conservative gradient's ghost-pressure terms (with pressureGradient corrected
     // the walls act through no pair term, and these same terms are an estimate of their push);
     // viscous: the mirrored wall velocity's terms, at the end-of-step velocity (in a fixed porous

@@ -23,14 +23,25 @@ int threadCount()
 #endif
 }
 
-// The contiguous block [first, last) of n items that the calling thread of `nThreads` takes.
-std::pair<std::size_t, std::size_t> threadBlock(std::size_t n, int nThreads)
+int threadNumber()
 {
-    int t = 0;
 #ifdef _OPENMP
-    t = omp_get_thread_num();
+    return omp_get_thread_num();
+#else
+    return 0;
 #endif
-    return {n * std::size_t(t) / std::size_t(nThreads), n * std::size_t(t + 1) / std::size_t(nThreads)};
+}
+
+// The contiguous block [first, last) of n items that the calling thread takes, split over the
+// team it is in (which may be smaller than threadCount(): OMP_DYNAMIC, OMP_THREAD_LIMIT).
+std::pair<std::size_t, std::size_t> threadBlock(std::size_t n)
+{
+    std::size_t team = 1;
+#ifdef _OPENMP
+    team = std::size_t(omp_get_num_threads());
+#endif
+    const std::size_t t = std::size_t(threadNumber());
+    return {n * t / team, n * (t + 1) / team};
 }
 
 // The candidates of one cell's queries: the particles of the cells around it, their coordinates
@@ -71,11 +82,11 @@ struct Candidates
             const double xk = x[k];
             if (domain.periodic[k])
             {
-                const double L = domain.upper[k] - domain.lower[k], invL = 1 / L;
+                const double L = domain.upper[k] - domain.lower[k];
                 for (std::size_t m = 0; m < n; ++m)
                 {
                     double d = xk - c[m];
-                    d -= L * std::nearbyint(d * invL);  // the minimum image
+                    d -= L * std::round(d / L);  // the minimum image, as Domain::displacement takes it
                     d2[m] += d * d;
                 }
             }
@@ -129,10 +140,9 @@ void buildPairList(const std::vector<Vector<Dim>>& query, const std::vector<Vect
     pairs.offsets.resize(n + 1);
     pairs.counts.resize(n);
     pairs.bufferStart.resize(n);
-    const int nThreads = threadCount();
-#pragma omp parallel num_threads(nThreads)
+#pragma omp parallel
     {
-        const auto [first, last] = threadBlock(n, nThreads);
+        const auto [first, last] = threadBlock(n);
         // (bound once: each use of a thread_local in a shared library is a call)
         std::vector<unsigned>& buffer = threadBuffer;
         Candidates<Dim>& candidates = threadCandidates;
@@ -178,12 +188,8 @@ void transposePairs(const PairList& pairs, std::size_t first, std::size_t n, Pai
     const auto inRange = [&](unsigned j) { return j >= first && j - first < n; };
 #pragma omp parallel num_threads(nThreads)
     {
-        const auto [begin, end] = threadBlock(nq, nThreads);
-        int t = 0;
-#ifdef _OPENMP
-        t = omp_get_thread_num();
-#endif
-        std::size_t* mine = slot.data() + std::size_t(t) * n;
+        const auto [begin, end] = threadBlock(nq);
+        std::size_t* mine = slot.data() + std::size_t(threadNumber()) * n;
         for (std::size_t q = pairs.offsets[begin]; q < pairs.offsets[end]; ++q)
             if (inRange(pairs.neighbours[q])) ++mine[pairs.neighbours[q] - first];
 #pragma omp barrier
