@@ -96,9 +96,11 @@ STUDIES = [
                                (particles, "regions/right/geometry/max"): f"({0.06 + 3 * dx:.8g} 0.18)",
                                ("constant/domainProperties", "min"): f"({-3 * dx:.8g} 0)",
                                ("constant/domainProperties", "max"): f"({0.06 + 3 * dx:.8g} 0.18)"}),
-          plot=("Ergun gradient from the taps", "Ergun gradient from the momentum"),
+          plot=("Ergun gradient from the taps", "Ergun gradient from the momentum"), quick=1,
           notes="Beads of 2.7 mm held at 0.9 and lifted at 1.1 of the fluidising drive; the water's spacing varies, "
-                "with three layers of side wall."),
+                "with three layers of side wall. At 4 mm, coarser than the beads, the interior slope reads 1.6-11% "
+                "off Ergun against its 10% bound as round-off changes (a standard error of 3.5%), so -quick runs "
+                "the case's own 3 mm."),
     Study("porousDamBreak", "Porous dam break", "Liu et al. (1999), free surface at t = 0.2 ... 2.2 s",
           "tutorials/porousDamBreak",
           spacings(particles, "spacing", [0.01, 0.0075, 0.005], ["10 mm", "7.5 mm", "5 mm"],
