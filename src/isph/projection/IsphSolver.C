@@ -37,6 +37,18 @@ double laplacianNormalisation(const Kernel& kernel, double dx, double support, d
     });
     return 2.0 * Dim / sum;
 }
+// A pressure row's (column, value) entries into column order. The water sorted by cell lists its
+// neighbours in ascending index, so a row comes sorted but for its diagonal, appended last:
+// that is moved into place. Other rows (across a periodic seam, water not sorted) are sorted.
+void sortByColumn(std::vector<std::pair<int, double>>& row)
+{
+    const auto byColumn = [](const auto& a, const auto& b) { return a.first < b.first; };
+    const auto last = row.end() - 1;
+    if (std::is_sorted(row.begin(), last, byColumn))
+        std::rotate(std::upper_bound(row.begin(), last, *last, byColumn), last, row.end());
+    else
+        std::sort(row.begin(), row.end(), byColumn);
+}
 }  // namespace
 
 template<int Dim>
@@ -107,6 +119,32 @@ void IsphSolver<Dim>::refuseCoincidentWater()
                   "createParticlesDict?)";
             throw FatalError(os.str());
         }
+}
+
+template<int Dim>
+void IsphSolver<Dim>::buildSearchCells()
+{
+    const auto& x = fluid_.position();
+    const std::size_t nf = x.size(), nw = walls_ ? walls_->size() : 0;
+    all_.resize(nf + nw);
+    std::copy(x.begin(), x.end(), all_.begin());
+    if (walls_) std::copy(walls_->position().begin(), walls_->position().end(), all_.begin() + long(nf));
+    cells_.build(all_, 1.1 * support_, searchDomain());
+}
+
+template<int Dim>
+void IsphSolver<Dim>::sortByCell()
+{
+    if (fluid_.size() < 2) return;
+    buildSearchCells();
+    const std::size_t nf = fluid_.size();
+    const std::vector<unsigned>& byCell = cells_.particles();
+    std::vector<std::size_t>& order = sortOrder_;
+    order.clear();
+    for (const unsigned k : byCell)
+        if (k < nf) order.push_back(k);  // the water's entries (the walls are listed among them)
+    fluid_.reorder(order);
+    sortedSinceStep_ = true;
 }
 
 template<int Dim>
@@ -181,10 +219,10 @@ template<class Kernel>
 void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
 {
     lastDt_ = dt;
+    sortedSinceStep_ = false;
     const std::size_t nf = fluid_.size();
     if (imposed_ && (imposed_->imposed.size() != nf || imposed_->velocity.size() != nf || imposed_->pressure.size() != nf))
         throw FatalError("the imposed water (an inlet's buffer) is not sized like water set '" + fluid_.name() + "'");
-    const std::size_t nw = walls_ ? walls_->size() : 0;
     auto& x = fluid_.position();
     auto& u = fluid_.template field<Vector<Dim>>("U");
     auto& p = fluid_.template field<scalar>("p");
@@ -203,11 +241,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
     // ---- neighbours: one list per step, 10% skin for the move to x*
     {
         PhaseTimers::Scope s(timers_, tNeighbours_);
-        all_.resize(nf + nw);
-        std::copy(x.begin(), x.end(), all_.begin());
-        if (walls_) std::copy(walls_->position().begin(), walls_->position().end(), all_.begin() + long(nf));
-        const Domain<Dim> domain = searchDomain();
-        cells_.build(all_, 1.1 * R, domain);
+        buildSearchCells();
         buildPairList(x, all_, cells_, 1.1 * R, true, pairs_);
     }
     const Domain<Dim>& domain = cells_.domain();
@@ -405,7 +439,7 @@ void IsphSolver<Dim>::stepWith(const Kernel& kernel, double dt)
             }
             if (diagonal <= 0) diagonal = 1;  // isolated from other water: keep the row regular
             row.emplace_back(int(ri), diagonal);
-            std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+            sortByColumn(row);
             for (std::size_t k = 0; k < row.size(); ++k)
             {
                 matrix_.innerIndexPtr()[outer[ri] + long(k)] = row[k].first;
@@ -624,9 +658,9 @@ void IsphSolver<Dim>::wallForces(std::vector<Vector<Dim>>& pressure, std::vector
     const std::size_t nw = walls_ ? walls_->size() : 0;
     pressure.assign(nw, Vector<Dim>::Zero());
     viscous.assign(nw, Vector<Dim>::Zero());
-    // No walls, no step taken yet, or water added or removed since the step (its pairs would
-    // name other particles): no forces.
-    if (nw == 0 || lastDt_ <= 0 || supportPairs_.nParticles() != fluid_.size()) return;
+    // No walls, no step taken yet, or water added, removed or reordered since the step (its pairs
+    // would name other particles): no forces.
+    if (nw == 0 || lastDt_ <= 0 || sortedSinceStep_ || supportPairs_.nParticles() != fluid_.size()) return;
     // Serial over the water (each scatters into its walls): this runs at a function object's
     // write times only. The pair geometry is the last step's, at the predicted positions.
     const std::size_t nf = fluid_.size();

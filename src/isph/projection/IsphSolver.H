@@ -61,6 +61,12 @@ public:
     // says stop) or if a velocity or pressure stops being finite (naming the particle).
     void step(double dt);
 
+    // Reorders the water by the cells of the step's neighbour search (the same box and size) at
+    // its present positions: neighbours lie near each other in memory, and each particle's water
+    // neighbours are found in ascending index, so the pressure rows come out sorted. Between
+    // steps, before the caller makes its per-water arrays (coupling terms, imposed water).
+    void sortByCell();
+
     // The largest stable step: CFL (maxCo, with flow speed plus surface-wave speed), viscous and
     // acceleration limits.
     double stableDeltaT(double maxCo) const;
@@ -117,6 +123,7 @@ private:
     template<class Kernel> void computeShift(const Kernel& kernel, double dt);
     void pinFloatingClusters(std::vector<scalar>& surface);
     Domain<Dim> searchDomain() const;
+    void buildSearchCells();  // all_ = water then walls at their positions, binned into cells_
     void refuseCoincidentWater();  // stops with the first pair of water particles at one point
     // onWall(w, term) receives each wall pair's term V_w (p_i + p_w) grad W of the sum.
     template<class WallTerm>
@@ -143,6 +150,7 @@ private:
 
     double dx_ = 0, h_ = 0, support_ = 0, n0_ = 0, volume0_ = 0, laplacianScale_ = 1;
     double lastDt_ = 0;
+    bool sortedSinceStep_ = false;  // the last step's pairs name the water's old order
     double maxSpeed_ = 0, maxAcceleration_ = 0, waveSpeed_ = 0, resistanceRate_ = 0, maxViscosityFactor_ = 1;
     std::size_t nSurface_ = 0;
     SolverPerformance lastSolve_;
@@ -163,6 +171,7 @@ private:
     std::vector<std::size_t> lowestInCluster_;  // per cluster: its lowest-density particle
     std::vector<double> wallGap_;
     std::vector<int> rowLength_;  // of the pressure matrix, by water particle
+    std::vector<std::size_t> sortOrder_;
     CellList<Dim> cells_;
     PairList pairs_;                 // at the step's start, within 1.1 support radii
     SupportPairs<Dim> supportPairs_;  // of pairs_, within the support at the predicted positions

@@ -59,7 +59,8 @@ public:
     void permute(const std::vector<std::size_t>& order) override
     {
         scratch_.resize(order.size());
-        for (std::size_t i = 0; i < order.size(); ++i) scratch_[i] = data_[order[i]];
+#pragma omp parallel for schedule(static) if (order.size() > 10000)
+        for (long i = 0; i < long(order.size()); ++i) scratch_[std::size_t(i)] = data_[order[std::size_t(i)]];
         data_.swap(scratch_);
     }
     std::unique_ptr<ParticleFieldBase> clone() const override { return std::make_unique<ParticleField<T>>(*this); }
