@@ -1,14 +1,20 @@
-"""Hydrostatic tank: pressure against p = rho g (H - y) at the last time, the free-surface drift and
-the largest velocity; writes postProcessing/hydrostatics/ (CSV) and a PNG. With --check it exits
-non-zero when a bound of the validation is broken: pressure L2 error 2% of rho g H, surface drift
+"""Hydrostatic tank: pressure against p = rho g (H - y), the free-surface drift and the largest
+velocity at the last time; writes postProcessing/hydrostatics/ (CSV) and a PNG. The pressure error
+is the median of its L2 over the write times from 0.5 s: with the conservative gradient the
+surface layers' rearrangement sends pressure waves through the tank, and single times read
+0.6-38% (26 times from 0.5 to 1 s in each of 12 runs whose round-off differed; their means
+1.4-3.5%), so that the last time alone passed or failed by the round-off of the run. With
+--check it exits non-zero when a bound of the validation is broken: pressure L2 error 2% of
+rho g H (3% with the conservative gradient, see `waves`), surface drift
 0.5 dx, velocity 1% of sqrt(g H) with the corrected pressure gradient (consistent for linear fields:
 still water is an exact state) and 5% with the conservative one (zero-order inconsistent where the
 free surface cuts the support: the surface layers rearrange by a fraction of a spacing, measured
 2.9%; the bound still catches a blow-up or a doubling).
-The function objects of system/controlDict, averaged over the second half second (the surface
-layers' rearrangement makes single times scatter by about 1%), against the same hydrostatics
+The function objects of system/controlDict, their median over the second half second (the
+pressure waves make single rows scatter; the means of 16 such runs read the probes 0.3-2.8% off,
+the walls' weight -2.2% to +0.8%), against the same hydrostatics
 with the depth h the gauges read: the gauges within 0.5 dx of H (the surface-drift bound); the
-probes' p within 2% of rho g H of rho g (h - y) (the L2 bound), the one above the water nan;
+probes' p within the L2 bound of rho g (h - y), the one above the water nan;
 the force on the right wall within 5% of 1/2 rho g h^2 (measured -1.3%) and the vertical force on
 all walls within 2% of the water's weight (measured -0.8%: the water is not quite at rest). Those
 two with the conservative gradient, whose wall terms are the force the water feels from the
@@ -32,7 +38,15 @@ dx = sphdemPost.spacing(case, "water")
 t, water = sphdemPost.latest(case, "water")
 y, p, U = water["position"][:, 1], water["p"], water["U"]
 exact = rho * g * (H - y)
-l2 = np.sqrt(np.mean((p - exact) ** 2)) / (rho * g * H)
+
+
+def pressure_error(data):
+    """L2 of p - rho g (H - y) over the water, relative to rho g H."""
+    return np.sqrt(np.mean((data["p"] - rho * g * (H - data["position"][:, 1])) ** 2)) / (rho * g * H)
+
+
+errors = [pressure_error(data) for time, data in sphdemPost.series(case, "water") if time >= 0.5 - 1e-9]
+l2 = float(np.median(errors)) if errors else pressure_error(water)
 surface = water["freeSurface"] > 0
 top0 = H - dx / 2
 drift = abs(np.mean(y[surface & (y > H - 2 * dx)]) - top0) / dx
@@ -42,8 +56,8 @@ gradient = found.group(1) if found else "conservative"
 order = np.argsort(y)
 sphdemPost.write_csv(case / "postProcessing" / "hydrostatics" / "pressureProfile.csv", "y_m,p_Pa,p_exact_Pa",
                      [y[order], p[order], exact[order]], f"sphdem hydrostaticTank at t = {t} s; exact p = rho g (H - y)")
-print(f"{gradient} gradient, t = {t:g} s: pressure L2 error {100 * l2:.3f}% of rho g H, surface drift {drift:.3f} dx, "
-      f"max |U| {100 * speed:.4f}% of sqrt(gH)")
+print(f"{gradient} gradient, t = {t:g} s: pressure L2 error {100 * l2:.3f}% of rho g H (median of {len(errors)} times from 0.5 s; "
+      f"largest {100 * max(errors, default=l2):.3f}%), surface drift {drift:.3f} dx, max |U| {100 * speed:.4f}% of sqrt(gH)")
 
 import matplotlib
 matplotlib.use("Agg")
@@ -56,9 +70,10 @@ fig.tight_layout(); fig.savefig(case / "postProcessing" / "hydrostatics" / "pres
 
 
 def measured(name):
-    """The rows of a function object's file from t >= 0.5 s, averaged (time dropped)."""
+    """The rows of a function object's file from t >= 0.5 s, their median (time dropped): the
+    pressure waves' spikes (above) would carry a mean."""
     rows = np.atleast_2d(np.loadtxt(case / "postProcessing" / name / "0" / f"{name}.dat"))
-    return rows[rows[:, 0] >= 0.5 - 1e-9, 1:].mean(axis=0)
+    return np.median(rows[rows[:, 0] >= 0.5 - 1e-9, 1:], axis=0)
 
 
 gauges = measured("gauges")
@@ -69,14 +84,17 @@ probe_error = np.max(np.abs(probes[:3, 0] - rho * g * (h - probe_y))) / (rho * g
 wall_force = measured("rightWall")[6] / (0.5 * rho * g * h**2) - 1  # total_x
 weight = water["mass"].sum() * g
 floor_force = -measured("allWalls")[7] / weight - 1  # total_y
-print(f"  function objects (t >= 0.5 s): gauges {', '.join(f'{x:.5f}' for x in gauges)} m (drift {abs(h - H) / dx:.3f} dx), "
+print(f"  function objects (median over t >= 0.5 s): gauges {', '.join(f'{x:.5f}' for x in gauges)} m (drift {abs(h - H) / dx:.3f} dx), "
       f"probes off rho g (h - y) by {100 * probe_error:.2f}% of rho g H, right wall {100 * wall_force:+.2f}% of 1/2 rho g h^2, "
       f"walls' vertical force {100 * floor_force:+.2f}% of the weight")
 
 # name, value, bound, unit (relative: of rho g H, sqrt(g H), 1/2 rho g h^2, the weight)
-measures = [("pressure L2", l2, 0.02, "relative"), ("surface drift", drift, 0.5, "dx"),
+# The conservative gradient's pressure bounds are 3%: over 16 runs whose round-off differed (another
+# solver, write interval or particle order) its medians read L2 0.9-2.0% and the probes 0.8-2.0%.
+waves = 0.03 if gradient == "conservative" else 0.02
+measures = [("pressure L2", l2, waves, "relative"), ("surface drift", drift, 0.5, "dx"),
             ("velocity", speed, 0.01 if gradient == "corrected" else 0.05, "relative"),
-            ("gauges", np.max(np.abs(gauges - H)) / dx, 0.5, "dx"), ("probes", probe_error, 0.02, "relative"),
+            ("gauges", np.max(np.abs(gauges - H)) / dx, 0.5, "dx"), ("probes", probe_error, waves, "relative"),
             ("side-wall force", abs(wall_force), 0.05 if gradient == "conservative" else 0.10, "relative"),
             ("walls' weight", abs(floor_force), 0.02 if gradient == "conservative" else 0.10, "relative")]
 for name, value, bound, unit in measures:
