@@ -2,7 +2,8 @@ sphdem_library(isph
     SOURCES
         pressureSolvers/PressureSolver.C
         pressureSolvers/HypreAmgSolver.C
-        pressureSolvers/JacobiPcgSolver.C
+        pressureSolvers/PcgSolver.C
+        pressureSolvers/AggregationAmg.C
         projection/IsphSettings.C
         projection/IsphSolver.C
         openBoundaries/Inlets.C

@@ -52,7 +52,7 @@ for dim in 2 3; do
         c="$work/block${dim}_$rows"
         stillWaterBlock "$c" $dim $rows
         ( cd "$c"
-          for s in "PCG DIC" "PCG diagonal" "PCG BoomerAMG" "PBiCGStab DILU" "CHOLMOD none"; do
+          for s in "PCG DIC" "PCG diagonal" "PCG GAMG" "PCG BoomerAMG" "PBiCGStab DILU" "CHOLMOD none"; do
               set -- $s
               # Direct and ILU solvers beyond the sizes where they already lose by 10-500 times
               # (measured: CHOLMOD 3.3 s and PBiCGStab(DILU) 27.6 s per solve at 20k rows in 3D).

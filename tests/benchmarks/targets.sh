@@ -7,7 +7,7 @@
 #     sweeps (predictor, pressure assembly, corrector; target >= 1 M), and of the neighbour
 #     search. Steady steps: a run of 1 step is subtracted from a run of 11, so the first step's
 #     allocation (hundreds of MB touched for the first time) is left out.
-#  3. The pressure solve of the same block with PCG(diagonal) (JacobiPcgSolver): the bytes one
+#  3. The pressure solve of the same block with PCG(diagonal) (PcgSolver): the bytes one
 #     iteration moves (the matrix, 12 bytes per non-zero with its 4-byte column, and its 4-byte
 #     row offsets; p read and q written by the product; x, p, r, q and the inverse diagonal read
 #     and x, r, z written by the update; z and p read and p written by the new direction:

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <sstream>
 
 using namespace sphdem;
@@ -52,7 +54,8 @@ TEST(PressureSolvers, everySolverRecoversTheSolution)
     for (const char* entries : {"solver PCG; preconditioner DIC; tolerance 1e-10;", "solver PCG; preconditioner diagonal; tolerance 1e-10;",
                                 "solver PCG; preconditioner none; tolerance 1e-10;", "solver PBiCGStab; preconditioner DILU; tolerance 1e-10;",
                                 "solver PBiCGStab; preconditioner diagonal; tolerance 1e-10;", "solver CHOLMOD;",
-                                "solver PCG; preconditioner BoomerAMG; tolerance 1e-10;", "solver PCG; tolerance 1e-10;"})
+                                "solver PCG; preconditioner BoomerAMG; tolerance 1e-10;", "solver PCG; preconditioner GAMG; tolerance 1e-10;",
+                                "solver PCG; tolerance 1e-10;"})
     {
         VectorX x = VectorX::Zero(b.size());
         const SolverPerformance p = solver(entries)->solve(A, b, x);
@@ -94,11 +97,50 @@ TEST(PressureSolvers, badDictionariesAreRefused)
     std::string e = errorOf([] { solver("solver GAMG;"); });
     EXPECT_NE(e.find("Unknown pressure solver type 'GAMG'. Valid pressure solver types are: (PCG PBiCGStab CHOLMOD)"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; preconditioner DILU;"); });
-    EXPECT_NE(e.find("Unknown preconditioner type 'DILU'. Valid preconditioner types are: (auto diagonal DIC BoomerAMG none)"), std::string::npos) << e;
+    EXPECT_NE(e.find("Unknown preconditioner type 'DILU'. Valid preconditioner types are: (auto diagonal DIC GAMG BoomerAMG none)"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; tolerance 2;"); });
     EXPECT_NE(e.find("entry 'solvers.p.tolerance': expected a tolerance in (0, 1), found 2"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; onFailure ignore;"); });
     EXPECT_NE(e.find("Unknown onFailure type 'ignore'. Valid onFailure types are: (stop continue)"), std::string::npos) << e;
+}
+
+// Multigrid's point: the iterations stay flat as the system grows (diagonal CG's grow as the
+// number of rows per side: about 8 times from 50^2 to 400^2 rows). Smoothed aggregation's V-cycle
+// contracts the error by a factor that does not depend on the spacing, so at most a few more
+// iterations at 64 times the rows; 30 is twice what it takes here.
+TEST(PressureSolvers, gamgIterationsDoNotGrowWithTheSystem)
+{
+    long iterations[2] = {0, 0};
+    int k = 0;
+    for (const int n : {50, 400})
+    {
+        const SparseMatrix A = laplacian(n);
+        VectorX x = VectorX::Zero(A.rows());
+        const SolverPerformance p = solver("solver PCG; preconditioner GAMG; tolerance 1e-8;")->solve(A, VectorX::Ones(A.rows()), x);
+        ASSERT_TRUE(p.converged) << n;
+        EXPECT_EQ(p.solverName, "PCG(GAMG)");
+        EXPECT_LT(p.iterations, 30) << n;
+        iterations[k++] = p.iterations;
+    }
+    EXPECT_LE(double(iterations[1]), 1.5 * double(iterations[0]) + 2) << iterations[0] << " then " << iterations[1];
+    std::cout << "GAMG: " << iterations[0] << " iterations at 2500 rows, " << iterations[1] << " at 160 000\n";
+}
+
+// Each row of the V-cycle is one thread's and the dot products are summed in fixed blocks: a
+// restart on another thread count repeats the run bit for bit.
+TEST(PressureSolvers, gamgGivesTheSameBitsOnAnyThreadCount)
+{
+    const SparseMatrix A = laplacian(200);  // 40 000 rows: threaded with the test suite's sleeping threads too
+    const VectorX b = VectorX::LinSpaced(A.rows(), 1, 2);
+    VectorX x[2];
+    for (int threads : {1, 2})
+    {
+        omp_set_num_threads(threads);
+        x[threads - 1] = VectorX::Zero(A.rows());
+        EXPECT_TRUE(solver("solver PCG; preconditioner GAMG; tolerance 1e-10;")->solve(A, b, x[threads - 1]).converged);
+    }
+    omp_set_num_threads(omp_get_num_procs());
+    EXPECT_EQ((x[0] - x[1]).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(PressureSolvers, boomerAmgKeepsItsHierarchyAcrossSteps)
@@ -135,7 +177,7 @@ TEST(PressureSolvers, boomerAmgKeepsItsHierarchyAcrossSteps)
 }
 
 // PCG auto in 3D (over 40 nonzeros per coupled row): diagonal CG while it needs at most 50
-// iterations, BoomerAMG from the solve that needs more, for the rest of the run. The system: a
+// iterations, GAMG from the solve that needs more, for the rest of the run. The system: a
 // 14^3 lattice coupled to every site within 2.6 spacings (72 neighbours, as an SPH pressure
 // matrix), coefficients varying by 1e4 from site to site (porosity and resistance), free only at
 // one face (the free surface) so that diagonal CG needs far more than 50 iterations.
@@ -175,8 +217,8 @@ TEST(PressureSolvers, autoTakesMultigridWhenDiagonalCgStruggles3D)
     EXPECT_GT(first.iterations, 50);
     x.setZero();
     const SolverPerformance second = s->solve(A, b, x);
-    EXPECT_EQ(second.solverName, "PCG(BoomerAMG)");
+    EXPECT_EQ(second.solverName, "PCG(GAMG)");
     EXPECT_TRUE(second.converged);
     EXPECT_LT(second.iterations, first.iterations);
-    std::cout << "diagonal CG " << first.iterations << " iterations, then BoomerAMG " << second.iterations << "\n";
+    std::cout << "diagonal CG " << first.iterations << " iterations, then GAMG " << second.iterations << "\n";
 }

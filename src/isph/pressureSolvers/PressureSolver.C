@@ -1,6 +1,6 @@
 #include "PressureSolver.H"
 #include "HypreAmgSolver.H"
-#include "JacobiPcgSolver.H"
+#include "PcgSolver.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
@@ -102,20 +102,21 @@ private:
 };
 
 
-// PCG with the preconditioner that measured fastest for the size of the system
-// (tests/benchmarks/isphBenchmark.sh, 2 threads, time per solve; diagonal: Eigen's CG, before
-// JacobiPcgSolver, whose threaded vector operations save 17% of a solve on 2 threads at 100k
-// rows in 3D: 2.42 s against 2.93 s for 3 solves, 167 iterations each, the same on 1 thread):
-//   2D  20k rows: BoomerAMG 0.033 s, diagonal 0.066 s, DIC 0.120 s; 100k: 0.20 / 0.90 / 1.68 s;
-//       3200 rows (dam break): BoomerAMG 13.3 s against DIC 19.8 s over the run
-//   3D  20k rows: diagonal 0.050 s, BoomerAMG 0.126 s; 100k: diagonal 0.99 s, BoomerAMG 1.21 s
-// so BoomerAMG from 2000 rows in 2D and, where diagonal-CG iterations keep growing as N^(1/3)
-// while multigrid stays at ~10, from 200k rows in 3D; a diagonal preconditioner below.
-// Those 3D figures are of still water. Where the coefficients jump (a 3D gate collapse at half the
-// tutorial's size, 12 300 water particles at porosity 0.38 beside clear water) diagonal CG took 93
-// iterations and 0.67 s per solve, BoomerAMG 9 and 0.066 s: once a 3D diagonal solve needs more
-// than maxDiagonalIterations (or fails), multigrid takes it over and keeps the rest of the run.
-// The dimension shows in the nonzeros per row (about 20 in 2D, 75 in 3D).
+// PCG with the preconditioner that measured fastest for the size of the system (2 threads, time
+// per solve or pressure-solve phase; tests/benchmarks/isphBenchmark.sh for the still water blocks):
+//   2D  still water 20k rows: GAMG 0.038 s (16 iterations), BoomerAMG 0.047 s (9), diagonal
+//       0.083 s (419); 100k: GAMG 0.17 s (16), BoomerAMG 0.98 s, diagonal 0.78 s (972);
+//       dam break to 0.2 s, 3081 rows: GAMG 8.6 s, diagonal 16.3 s, BoomerAMG 34.3 s;
+//       990 rows: GAMG 2.15 s, diagonal 2.25 s; 312 rows: GAMG 0.38 s, diagonal 0.23 s;
+//       gate collapse from 0.2 s (7100 rows, 304 steps): GAMG 3.1 s, BoomerAMG 10.0 s
+//   3D  still water 20k rows: GAMG 0.054 s (14), diagonal 0.052 s (92), BoomerAMG 0.17 s;
+//       100k: GAMG 0.46 s (16), diagonal 0.97 s (175), BoomerAMG 2.0 s
+// so GAMG from 1000 rows in 2D and 20 000 in 3D, a diagonal preconditioner below. Those 3D
+// figures are of still water. Where the coefficients jump (the 3D gate collapse, 7072 rows at
+// porosity 0.38 beside clear water, to 0.01 s) diagonal CG took 96 iterations (0.64 s over the
+// run), GAMG 12 (0.71 s), BoomerAMG 14 (3.7 s): once a 3D diagonal solve needs more than
+// maxDiagonalIterations (or fails), multigrid takes it over and keeps the rest of the run.
+// The dimension shows in the nonzeros per row (about 20 in 2D, 70 in 3D).
 class AutoSolver : public PressureSolver
 {
 public:
@@ -124,10 +125,10 @@ public:
     {
         const double perRow = A.rows() > 0 ? double(A.nonZeros()) / double(A.rows()) : 0;
         const bool threeD = perRow > 40;
-        const bool multigrid = stiff_ || A.rows() >= (threeD ? 200000 : 2000);
+        const bool multigrid = stiff_ || A.rows() >= (threeD ? 20000 : 1000);
         if (!multigrid)
         {
-            if (!diagonal_) diagonal_ = std::make_unique<JacobiPcgSolver>(dict_);
+            if (!diagonal_) diagonal_ = std::make_unique<PcgSolver>(dict_, PcgSolver::Preconditioner::diagonal);
             if (threeD) guess_ = x;
             SolverPerformance p = diagonal_->solve(A, b, x);
             if (!threeD || (p.converged && p.iterations <= maxDiagonalIterations)) return p;
@@ -135,7 +136,7 @@ public:
             if (p.converged) return p;
             x = guess_;  // diagonal CG gave up: multigrid solves this one too
         }
-        if (!amg_) amg_ = std::make_unique<HypreAmgSolver>(dict_);
+        if (!amg_) amg_ = std::make_unique<PcgSolver>(dict_, PcgSolver::Preconditioner::GAMG);
         return amg_->solve(A, b, x);
     }
 
@@ -164,16 +165,17 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& fvSolution
     };
     if (solver == "PCG")
     {
-        const std::string pre = preconditioner({"auto", "diagonal", "DIC", "BoomerAMG", "none"}, "auto");
+        const std::string pre = preconditioner({"auto", "diagonal", "DIC", "GAMG", "BoomerAMG", "none"}, "auto");
         using Matrix = SparseMatrix;
         if (pre == "auto") return std::make_unique<AutoSolver>(d);
         if (pre == "BoomerAMG") return std::make_unique<HypreAmgSolver>(d);
+        if (pre == "GAMG") return std::make_unique<PcgSolver>(d, PcgSolver::Preconditioner::GAMG);
         if (pre == "DIC")
             return std::make_unique<IterativeSolver<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
                                                                             Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>>>(d, "PCG(DIC)");
         if (pre == "none")
             return std::make_unique<IterativeSolver<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::IdentityPreconditioner>>>(d, "PCG");
-        return std::make_unique<JacobiPcgSolver>(d);
+        return std::make_unique<PcgSolver>(d, PcgSolver::Preconditioner::diagonal);
     }
     if (solver == "PBiCGStab")
     {

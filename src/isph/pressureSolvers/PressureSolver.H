@@ -3,6 +3,7 @@
 // know them:  solvers { p { solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0; maxIter 1000; } }
 //   PCG        conjugate gradients; preconditioner auto (default: the fastest measured for the
 //              size, see AutoSolver) | diagonal | DIC (incomplete Cholesky) |
+//              GAMG (our smoothed-aggregation multigrid, threaded; AggregationAmg) |
 //              BoomerAMG (hypre's algebraic multigrid, hierarchy kept across steps) | none
 //   PBiCGStab  BiCGSTAB; preconditioner diagonal | DILU (incomplete LU)
 //   CHOLMOD    SuiteSparse's supernodal Cholesky (direct; small 2D cases)

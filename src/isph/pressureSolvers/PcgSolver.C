@@ -1,4 +1,4 @@
-#include "JacobiPcgSolver.H"
+#include "PcgSolver.H"
 
 #include "parallel/WaitPolicy.H"
 
@@ -32,10 +32,16 @@ struct Csr
 
 }  // namespace
 
-SolverPerformance JacobiPcgSolver::solve(const SparseMatrix& A, const VectorX& b, VectorX& x)
+PcgSolver::PcgSolver(const Dictionary& dict, Preconditioner preconditioner)
+    : amg_(preconditioner == Preconditioner::GAMG ? std::make_unique<AggregationAmg>() : nullptr)
+{
+    readControls(dict);
+}
+
+SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, VectorX& x)
 {
     SolverPerformance perf;
-    perf.solverName = "PCG";
+    perf.solverName = amg_ ? "PCG(GAMG)" : "PCG";
     const long n = A.rows();
     if (x.size() != n) x = VectorX::Zero(n);
     const SparseMatrix* compressed = &A;
@@ -64,6 +70,14 @@ SolverPerformance JacobiPcgSolver::solve(const SparseMatrix& A, const VectorX& b
         return sums;
     };
 
+    // GAMG: z = M^-1 r, p = z if `first`; returns r.z.
+    const auto precondition = [&](bool first) {
+        amg_->apply(r, z);
+        return sweep(1, [&](long i, std::array<double, 3>& s) {
+            if (first) p[i] = z[i];
+            s[0] += r[i] * z[i];
+        })[0];
+    };
     const auto start = sweep(3, [&](long i, std::array<double, 3>& s) {
         double diagonal = 0;
         for (int k = M.outer[i]; k < M.outer[i + 1]; ++k)
@@ -76,6 +90,11 @@ SolverPerformance JacobiPcgSolver::solve(const SparseMatrix& A, const VectorX& b
     });
     const double bb = start[0];
     double rr = start[1], rz = start[2];
+    if (amg_ && n > 0 && rr > 0)
+    {
+        amg_->build(*compressed);
+        rz = precondition(true);
+    }
     const double bNorm = std::sqrt(bb);
     perf.initialResidual = bNorm > 0 ? std::sqrt(rr) / bNorm : std::sqrt(rr);
     const double target = std::max(tolerance_, relTol_ * perf.initialResidual);
@@ -98,8 +117,9 @@ SolverPerformance JacobiPcgSolver::solve(const SparseMatrix& A, const VectorX& b
         rr = updated[1];
         if (rr < stop2) break;
         ++iterations;
-        const double beta = updated[0] / rz;
-        rz = updated[0];
+        const double rzNew = amg_ ? precondition(false) : updated[0];
+        const double beta = rzNew / rz;
+        rz = rzNew;
 #pragma omp parallel for schedule(static) if (threads)
         for (long i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
     }
