@@ -2,6 +2,7 @@
 // (a 2D five-point Laplacian with Dirichlet rows removed): each recovers a known solution to its
 // tolerance, and bad solver dictionaries are refused with the valid names.
 
+#include "pressureSolvers/AggregationAmg.H"
 #include "pressureSolvers/HypreAmgSolver.H"
 #include "pressureSolvers/PressureSolver.H"
 #include "testHelpers.H"
@@ -133,14 +134,30 @@ TEST(PressureSolvers, gamgGivesTheSameBitsOnAnyThreadCount)
     const SparseMatrix A = laplacian(200);  // 40 000 rows: threaded with the test suite's sleeping threads too
     const VectorX b = VectorX::LinSpaced(A.rows(), 1, 2);
     VectorX x[2];
+    const int before = omp_get_max_threads();
     for (int threads : {1, 2})
     {
         omp_set_num_threads(threads);
         x[threads - 1] = VectorX::Zero(A.rows());
         EXPECT_TRUE(solver("solver PCG; preconditioner GAMG; tolerance 1e-10;")->solve(A, b, x[threads - 1]).converged);
     }
-    omp_set_num_threads(omp_get_num_procs());
+    omp_set_num_threads(before);
     EXPECT_EQ((x[0] - x[1]).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// The hierarchy of a 2D Laplacian: aggregates of a point and its four strong neighbours coarsen
+// by about 5 per level, so 160 000 rows reach the 300-row direct solve in four or five levels,
+// and the coarse matrices add a fraction of the fine one's non-zeros (operator complexity; about
+// 1.2 for the SPH matrices). Above 1.5 the cycles would cost what the coarsening saves.
+TEST(PressureSolvers, gamgHierarchyCoarsensGeometrically)
+{
+    const SparseMatrix A = laplacian(400);
+    AggregationAmg amg;
+    amg.build(A);
+    EXPECT_GE(amg.nLevels(), 4u);
+    EXPECT_LE(amg.nLevels(), 6u);
+    EXPECT_LT(amg.operatorComplexity(), 1.5);
+    std::cout << amg.nLevels() << " levels, operator complexity " << amg.operatorComplexity() << "\n";
 }
 
 TEST(PressureSolvers, boomerAmgKeepsItsHierarchyAcrossSteps)

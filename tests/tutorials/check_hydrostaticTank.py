@@ -1,7 +1,7 @@
-"""hydrostaticTank validation bounds (pressure L2 error below 2% of rho g H after 1 s, free-surface
-drift below 0.5 dx, largest velocity below 1% of sqrt(g H) with the corrected pressure gradient and
-5% with the default conservative one): the tutorial's own post-processing, run with --check on both
-runs of the copy that runCase.sh ran."""
+"""hydrostaticTank validation bounds (pressure L2 error, median of the times from 0.5 s, below 2% of
+rho g H with the corrected pressure gradient and 3% with the default conservative one; free-surface
+drift below 0.5 dx; largest velocity below 1% and 5% of sqrt(g H); the function objects' medians):
+the tutorial's own post-processing, run with --check on both runs of the copy that runCase.sh ran."""
 import subprocess
 import sys
 from pathlib import Path

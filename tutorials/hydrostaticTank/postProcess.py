@@ -2,21 +2,22 @@
 velocity at the last time; writes postProcessing/hydrostatics/ (CSV) and a PNG. The pressure error
 is the median of its L2 over the write times from 0.5 s: with the conservative gradient the
 surface layers' rearrangement sends pressure waves through the tank, and single times read
-0.6-38% (26 times from 0.5 to 1 s in each of 12 runs whose round-off differed; their means
+0.6-38% (26 times from 0.5 to 1 s in each of 14 runs whose round-off differed; their means
 1.4-3.5%), so that the last time alone passed or failed by the round-off of the run. With
 --check it exits non-zero when a bound of the validation is broken: pressure L2 error 2% of
 rho g H (3% with the conservative gradient, see `waves`), surface drift
 0.5 dx, velocity 1% of sqrt(g H) with the corrected pressure gradient (consistent for linear fields:
 still water is an exact state) and 5% with the conservative one (zero-order inconsistent where the
 free surface cuts the support: the surface layers rearrange by a fraction of a spacing, measured
-2.9%; the bound still catches a blow-up or a doubling).
+2.4-3.8%; the bound still catches a blow-up or a doubling).
 The function objects of system/controlDict, their median over the second half second (the
 pressure waves make single rows scatter; the means of 16 such runs read the probes 0.3-2.8% off,
-the walls' weight -2.2% to +0.8%), against the same hydrostatics
+the walls' weight -2.2% to +0.8%; the medians of 7 the probes 0.8-2.0%), against the same hydrostatics
 with the depth h the gauges read: the gauges within 0.5 dx of H (the surface-drift bound); the
 probes' p within the L2 bound of rho g (h - y), the one above the water nan;
-the force on the right wall within 5% of 1/2 rho g h^2 (measured -1.3%) and the vertical force on
-all walls within 2% of the water's weight (measured -0.8%: the water is not quite at rest). Those
+the force on the right wall within 5% of 1/2 rho g h^2 (medians measured -2.1% to -0.1%) and the
+vertical force on all walls within 2% of the water's weight (-1.1% to +0.1%: the water is not
+quite at rest). Those
 two with the conservative gradient, whose wall terms are the force the water feels from the
 walls; the corrected gradient takes no wall term (the walls act through the pressure equation's
 boundary condition only), so forces reports the same ghost-pressure terms as an estimate there:
@@ -89,8 +90,9 @@ print(f"  function objects (median over t >= 0.5 s): gauges {', '.join(f'{x:.5f}
       f"walls' vertical force {100 * floor_force:+.2f}% of the weight")
 
 # name, value, bound, unit (relative: of rho g H, sqrt(g H), 1/2 rho g h^2, the weight)
-# The conservative gradient's pressure bounds are 3%: over 16 runs whose round-off differed (another
-# solver, write interval or particle order) its medians read L2 0.9-2.0% and the probes 0.8-2.0%.
+# The conservative gradient's pressure bounds are 3%: over runs whose round-off differed (another
+# solver, write interval or particle order) its medians read L2 0.9-2.0% (18 runs) and the probes
+# 0.8-2.0% (7 runs).
 waves = 0.03 if gradient == "conservative" else 0.02
 measures = [("pressure L2", l2, waves, "relative"), ("surface drift", drift, 0.5, "dx"),
             ("velocity", speed, 0.01 if gradient == "corrected" else 0.05, "relative"),

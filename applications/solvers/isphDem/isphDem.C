@@ -230,7 +230,7 @@ void run(const ArgList& args, Time& time, PhaseTimers& timers)
             if (dem) dem->sortByCell(time.timeIndex());
             // Every step (a permutation costs a few per cent of a search): the step's pair lists then
             // come in ascending index, which its pressure rows rely on to skip a sort.
-            if (isph && water->size() > 0) isph->sortByCell();
+            if (isph) isph->sortByCell();
             // Open boundaries act between steps (so that the function objects see the water the step
             // made): the flow's water leaves through the outlets, the inlets release what crossed
             // their planes and refill their buffers, whose motion the solver then takes as given.

@@ -21,4 +21,12 @@ inline bool passiveWaitPolicy()
     return passive;
 }
 
+// Whether a loop over n cheap items (a vector update, a row of a sparse product) pays for the
+// threads: from 2000 items while they spin, from 20 000 while they sleep (measured on PcgSolver's
+// loops).
+inline bool worthThreading(std::size_t n)
+{
+    return n > (passiveWaitPolicy() ? 20000u : 2000u);
+}
+
 }  // namespace sphdem

@@ -22,18 +22,9 @@ constexpr std::size_t maxLevels = 20;
 // ratios 4 to 30, at two thirds of the cost per iteration).
 constexpr double jacobiDamping = 1.6;
 
-// Loops over a level's rows run threaded from this size (as PcgSolver's: with sleeping
-// threads each loop wakes them by a system call).
-bool threaded(long n) { return n > (passiveWaitPolicy() ? 20000 : 2000); }
-
-double rowTimes(const SparseMatrix& A, long i, const double* v)
-{
-    const int *outer = A.outerIndexPtr(), *column = A.innerIndexPtr();
-    const double* value = A.valuePtr();
-    double s = 0;
-    for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * v[column[k]];
-    return s;
-}
+// Loops over a level's rows run threaded where they pay (with sleeping threads each loop wakes
+// them by a system call).
+bool threaded(long n) { return worthThreading(std::size_t(n)); }
 
 std::vector<double> diagonalOf(const SparseMatrix& A)
 {

@@ -17,19 +17,6 @@ namespace
 // time repeats the uninterrupted one on any machine.
 constexpr long blockRows = 1024;
 
-struct Csr
-{
-    const int* outer;
-    const int* inner;
-    const double* value;
-    double row(long i, const double* v) const
-    {
-        double s = 0;
-        for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * v[inner[k]];
-        return s;
-    }
-};
-
 }  // namespace
 
 PcgSolver::PcgSolver(const Dictionary& dict, Preconditioner preconditioner)
@@ -47,14 +34,14 @@ SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, Vect
     const SparseMatrix* compressed = &A;
     SparseMatrix copy;
     if (!A.isCompressed()) copy = A, copy.makeCompressed(), compressed = &copy;
-    const Csr M{compressed->outerIndexPtr(), compressed->innerIndexPtr(), compressed->valuePtr()};
+    const SparseMatrix& M = *compressed;
     for (auto* v : {&r_, &z_, &p_, &q_, &inverseDiagonal_}) v->resize(std::size_t(n));
     double *r = r_.data(), *z = z_.data(), *p = p_.data(), *q = q_.data(), *invD = inverseDiagonal_.data(), *xv = x.data();
     const double* bv = b.data();
     const long blocks = (n + blockRows - 1) / blockRows;
     partial_.resize(std::size_t(3 * blocks));
     // Three parallel loops per iteration: with sleeping threads they pay from about this size.
-    const bool threads = n > (passiveWaitPolicy() ? 20000 : 2000);
+    const bool threads = worthThreading(std::size_t(n));
     // sums[k] = the sum over the rows of what `row(i, s)` adds to s[k], blockwise (see blockRows).
     const auto sweep = [&](int nSums, auto&& row) {
         std::array<double, 3> sums{0, 0, 0};
@@ -80,31 +67,31 @@ SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, Vect
     };
     const auto start = sweep(3, [&](long i, std::array<double, 3>& s) {
         double diagonal = 0;
-        for (int k = M.outer[i]; k < M.outer[i + 1]; ++k)
-            if (M.inner[k] == i) diagonal += M.value[k];
+        for (SparseMatrix::InnerIterator it(M, i); it; ++it)
+            if (it.index() == i) diagonal += it.value();
         invD[i] = diagonal != 0 ? 1 / diagonal : 1;  // as Eigen's DiagonalPreconditioner
-        r[i] = bv[i] - M.row(i, xv);
+        r[i] = bv[i] - rowTimes(M, i, xv);
         z[i] = invD[i] * r[i];
         p[i] = z[i];
         s[0] += bv[i] * bv[i], s[1] += r[i] * r[i], s[2] += r[i] * z[i];
     });
     const double bb = start[0];
     double rr = start[1], rz = start[2];
-    if (amg_ && n > 0 && rr > 0)
-    {
-        amg_->build(*compressed);
-        rz = precondition(true);
-    }
     const double bNorm = std::sqrt(bb);
     perf.initialResidual = bNorm > 0 ? std::sqrt(rr) / bNorm : std::sqrt(rr);
     const double target = std::max(tolerance_, relTol_ * perf.initialResidual);
     const double stop2 = target * target * (bNorm > 0 ? bb : 1.0);
+    if (amg_ && rr >= stop2)  // (a guess that has converged needs no hierarchy)
+    {
+        amg_->build(*compressed);
+        rz = precondition(true);
+    }
     // Counted as Eigen's ConjugateGradient counts them: the iteration that converges is not.
     long iterations = 0;
     while (rr >= stop2 && iterations < maxIter_ && rz != 0)
     {
         const double pq = sweep(1, [&](long i, std::array<double, 3>& s) {
-            q[i] = M.row(i, p);
+            q[i] = rowTimes(M, i, p);
             s[0] += p[i] * q[i];
         })[0];
         const double alpha = rz / pq;
@@ -125,7 +112,7 @@ SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, Vect
     }
     // The true residual (the recursion drifts from it in round-off), as the other solvers report.
     const double trueRr = sweep(1, [&](long i, std::array<double, 3>& s) {
-        const double e = bv[i] - M.row(i, xv);
+        const double e = bv[i] - rowTimes(M, i, xv);
         s[0] += e * e;
     })[0];
     perf.iterations = iterations;

@@ -112,9 +112,11 @@ private:
 //   3D  still water 20k rows: GAMG 0.054 s (14), diagonal 0.052 s (92), BoomerAMG 0.17 s;
 //       100k: GAMG 0.46 s (16), diagonal 0.97 s (175), BoomerAMG 2.0 s
 // so GAMG from 1000 rows in 2D and 20 000 in 3D, a diagonal preconditioner below. Those 3D
-// figures are of still water. Where the coefficients jump (the 3D gate collapse, 7072 rows at
-// porosity 0.38 beside clear water, to 0.01 s) diagonal CG took 96 iterations (0.64 s over the
-// run), GAMG 12 (0.71 s), BoomerAMG 14 (3.7 s): once a 3D diagonal solve needs more than
+// figures are of still water. Where the coefficients jump, diagonal CG's iterations grow with
+// the jump and the size: at half the 3D gate collapse's size (12 300 water particles at porosity
+// 0.38 beside clear water) it took 93 iterations and 0.67 s per solve, BoomerAMG 9 and 0.066 s.
+// At the tutorial's 7072 rows it takes 96 and costs what GAMG (12) does over 0.01 s (0.64 s
+// against 0.71 s; BoomerAMG 3.7 s). So once a 3D diagonal solve needs more than
 // maxDiagonalIterations (or fails), multigrid takes it over and keeps the rest of the run.
 // The dimension shows in the nonzeros per row (about 20 in 2D, 70 in 3D).
 class AutoSolver : public PressureSolver

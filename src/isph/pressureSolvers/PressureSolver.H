@@ -24,6 +24,16 @@ namespace sphdem
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 using VectorX = Eigen::VectorXd;
 
+// Row i of a compressed A times v (the solvers' sweeps, fused with their vector updates).
+inline double rowTimes(const SparseMatrix& A, long i, const double* v)
+{
+    const int *outer = A.outerIndexPtr(), *column = A.innerIndexPtr();
+    const double* value = A.valuePtr();
+    double s = 0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * v[column[k]];
+    return s;
+}
+
 struct SolverPerformance
 {
     std::string solverName;

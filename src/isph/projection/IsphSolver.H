@@ -63,8 +63,9 @@ public:
 
     // Reorders the water by the cells of the step's neighbour search (the same box and size) at
     // its present positions: neighbours lie near each other in memory, and each particle's water
-    // neighbours are found in ascending index, so the pressure rows come out sorted. Between
-    // steps, before the caller makes its per-water arrays (coupling terms, imposed water).
+    // neighbours are found in ascending index, so the pressure rows come out sorted (unless an
+    // outlet or inlet changes the water, and so the box, before the step: then a row is sorted).
+    // Between steps, before the caller makes its per-water arrays (coupling terms, imposed water).
     void sortByCell();
 
     // The largest stable step: CFL (maxCo, with flow speed plus surface-wave speed), viscous and

@@ -2,6 +2,7 @@
 // A named per-particle field: one contiguous array per field (structure of arrays), so every sweep
 // streams only the fields it uses.
 
+#include "parallel/WaitPolicy.H"
 #include "primitives/Vector.H"
 
 #include <memory>
@@ -59,7 +60,7 @@ public:
     void permute(const std::vector<std::size_t>& order) override
     {
         scratch_.resize(order.size());
-#pragma omp parallel for schedule(static) if (order.size() > 10000)
+#pragma omp parallel for schedule(static) if (worthThreading(order.size()))
         for (long i = 0; i < long(order.size()); ++i) scratch_[std::size_t(i)] = data_[order[std::size_t(i)]];
         data_.swap(scratch_);
     }
