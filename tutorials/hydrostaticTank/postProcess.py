@@ -36,7 +36,8 @@ import sphdemPost
 case = Path(sys.argv[1]) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else Path(__file__).parent
 rho, g, H = 1000.0, 9.81, 0.1
 dx = sphdemPost.spacing(case, "water")
-t, water = sphdemPost.latest(case, "water")
+series = list(sphdemPost.series(case, "water"))  # read once: the last time and the later ones
+t, water = series[-1]
 y, p, U = water["position"][:, 1], water["p"], water["U"]
 exact = rho * g * (H - y)
 
@@ -46,7 +47,7 @@ def pressure_error(data):
     return np.sqrt(np.mean((data["p"] - rho * g * (H - data["position"][:, 1])) ** 2)) / (rho * g * H)
 
 
-errors = [pressure_error(data) for time, data in sphdemPost.series(case, "water") if time >= 0.5 - 1e-9]
+errors = [pressure_error(data) for time, data in series if time >= 0.5 - 1e-9]
 l2 = float(np.median(errors)) if errors else pressure_error(water)
 surface = water["freeSurface"] > 0
 top0 = H - dx / 2

@@ -95,11 +95,16 @@ SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, Vect
             s[0] += p[i] * q[i];
         })[0];
         const double alpha = rz / pq;
+        const bool diagonal = !amg_;  // (GAMG's z and r.z come after this sweep)
         const auto updated = sweep(2, [&](long i, std::array<double, 3>& s) {
             xv[i] += alpha * p[i];
             r[i] -= alpha * q[i];
-            z[i] = invD[i] * r[i];
-            s[0] += r[i] * z[i], s[1] += r[i] * r[i];
+            if (diagonal)
+            {
+                z[i] = invD[i] * r[i];
+                s[0] += r[i] * z[i];
+            }
+            s[1] += r[i] * r[i];
         });
         rr = updated[1];
         if (rr < stop2) break;
