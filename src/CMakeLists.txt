@@ -1,4 +1,5 @@
-# Libraries depend downwards only: core <- particles <- (isph, dem, porosityModels, functionObjects) <- coupling.
+# Libraries depend downwards only: core <- particles <- (isph, dem, functionObjects); isph <- porosityModels (a medium is a
+# term of the water's equation); (porosityModels, dem) <- coupling.
 add_subdirectory(core)
 add_subdirectory(particles)
 add_subdirectory(isph)

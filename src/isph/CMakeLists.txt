@@ -6,6 +6,11 @@ sphdem_library(isph
         pressureSolvers/AggregationAmg.C
         projection/IsphSettings.C
         projection/IsphSolver.C
+        projection/Predictor.C
+        projection/PressureEquation.C
+        projection/Corrector.C
+        projection/Shifting.C
+        walls/WallBoundary.C
         openBoundaries/Inlets.C
         openBoundaries/Outlets.C
     DEPENDS

@@ -4,6 +4,7 @@ sphdem_library(porosityModels
         field/PorosityField.C
         field/PorosityRegions.C
         PorousMedium.C
+        PorousMediumTerm.C
     DEPENDS
-        particles
+        isph
 )

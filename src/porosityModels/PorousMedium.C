@@ -65,33 +65,6 @@ std::string PorousMedium<Dim>::describe() const
     return os.str();
 }
 
-template<int Dim>
-double PorousMedium<Dim>::apply(ParticleSet<Dim>& water, double nu) const
-{
-    auto& eps = water.template addField<scalar>("porosity", 1.0);
-    auto& d50 = water.template addField<scalar>("d50");
-    auto& cr = water.template addField<scalar>("addedMass", 1.0);
-    auto& nuFactor = water.template addField<scalar>("viscosityFactor", 1.0);
-    auto& a = water.template addField<scalar>("resistanceLinear");
-    auto& b = water.template addField<scalar>("resistanceQuadratic");
-    water.template addField<Vector<Dim>>("grainVelocity");
-    const auto& x = water.position();
-    double worst = 1;
-#pragma omp parallel for schedule(static) reduction(max : worst)
-    for (std::size_t i = 0; i < water.size(); ++i)
-    {
-        const PorousLocal l = at(x[i], nu);
-        eps[i] = l.porosity;
-        d50[i] = l.d50;
-        cr[i] = l.addedMass;
-        nuFactor[i] = l.viscosityFactor;
-        a[i] = l.resistance.a;
-        b[i] = l.resistance.b;
-        worst = std::max(worst, l.viscosityFactor / l.addedMass);
-    }
-    return worst;
-}
-
 template class PorousMedium<2>;
 template class PorousMedium<3>;
 

@@ -5,7 +5,8 @@
 //     ErgunCoeffs       { alpha 150; beta 1.75; }
 //     addedMassCoefficient 0.34;         // C_A in c_r = 1 + C_A (1 - eps)/eps
 //     effectiveViscosity   nu;           // nu | nuByPorosity (nu_E = nu / eps)
-// Local values at a point: eps, d50, c_r, nu_E/nu and the resistance a, b.
+// Local values at a point: eps, d50, c_r, nu_E/nu and the resistance a, b. The water solver sees
+// the medium through PorousMediumTerm.
 
 #include "field/PorosityField.H"
 #include "particleSet/ParticleSet.H"
@@ -20,7 +21,7 @@ namespace sphdem
 struct PorousLocal
 {
     double porosity = 1, d50 = 0;
-    double addedMass = 1;         // c_r
+    double addedMass = 1;         // c_r = 1 + C_A (1 - eps)/eps, the added mass's inertia factor
     double viscosityFactor = 1;   // nu_E / nu
     ResistanceCoefficients resistance;
 };
@@ -38,11 +39,6 @@ public:
     PorousLocal local(double eps, double d50, double nu) const;
     std::string describe() const;
 
-    // Sets the water's porous fields at the particles' positions: porosity, d50, addedMass,
-    // viscosityFactor, resistanceLinear, resistanceQuadratic (and a zero grainVelocity for a
-    // fixed medium, if the set has none). The ISPH solver reads them. Returns the largest
-    // nu_E / (c_r nu), for the viscous step limit.
-    double apply(ParticleSet<Dim>& water, double nu) const;
 
 private:
     std::unique_ptr<ResistanceModel> resistance_;

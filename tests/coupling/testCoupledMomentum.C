@@ -106,7 +106,7 @@ TEST(CoupledMomentum, ExchangeAndContactsConserveTheTotal)
         // What the ISPH predictor does with the reaction (its own sums left out), then the move.
         for (std::size_t a = 0; a < w.size(); ++a)
         {
-            u[a] += dt * coupling.waterAcceleration()[a];
+            u[a] += dt * (*coupling.acceleration())[a];
             w.position()[a] += dt * u[a];
         }
         const Vector2 after = momentum(w, g, scale);

@@ -4,7 +4,7 @@
 // far too stiff for an explicit step (eps 0.2, d 0.5 mm); and eps = 1 is the clear-water solver
 // bit for bit.
 
-#include "PorousMedium.H"
+#include "PorousMediumTerm.H"
 #include "projection/IsphSolver.H"
 #include "PeriodicWater.H"
 #include "testHelpers.H"
@@ -21,10 +21,10 @@ namespace
 
 const double dx = 1e-3, rho = 1000, nu = 1e-6;
 
-// Porous fields as setPorosity leaves them: the medium's values, and the water mass eps rho V0.
-void setPorous(const PorousMedium<2>& medium, ParticleSet<2>& water)
+// Porous fields as setPorosity leaves them: the medium's porosity, and the water mass eps rho V0.
+void setPorous(PorousMediumTerm<2>& medium, ParticleSet<2>& water)
 {
-    medium.apply(water, nu);
+    medium.update(water);
     for (std::size_t i = 0; i < water.size(); ++i)
         water.field<scalar>("mass")[i] = water.field<scalar>("porosity")[i] * rho * dx * dx;
 }
@@ -58,11 +58,12 @@ TEST(PorousFlow, DarcyForchheimerVelocityInAPeriodicBlock)
     {
         const int n = 12;
         ParticleSet<2> water = periodicWater(n, dx, rho);
-        const PorousMedium<2> medium = uniformMedium(c.eps, c.d);
+        PorousMediumTerm<2> medium(uniformMedium(c.eps, c.d), nu);
         setPorous(medium, water);
         PhaseTimers timers;
         IsphSolver<2> solver(water, nullptr, periodicSettings(n, dx, rho, nu, Vector2(c.G, 0)), tightPcg(), timers);
-        const PorousLocal l = medium.local(c.eps, c.d, nu);
+        solver.addTerm(medium);
+        const PorousLocal l = medium.medium().local(c.eps, c.d, nu);
         const double a = l.resistance.a, b = l.resistance.b;
         const double U = (-a + std::sqrt(a * a + 4 * b * c.G)) / (2 * b);
         const double rate = c.eps / l.addedMass * (a + 2 * b * U);  // linearised relaxation rate
@@ -86,7 +87,7 @@ TEST(PorousFlow, PorosityOneIsTheClearWaterSolverBitForBit)
 {
     const int n = 16;
     std::array<ParticleSet<2>, 2> water{periodicWater(n, dx, rho), periodicWater(n, dx, rho)};
-    const PorousMedium<2> medium = uniformMedium(1.0, 1e-3);
+    PorousMediumTerm<2> medium(uniformMedium(1.0, 1e-3), nu);
     setPorous(medium, water[1]);
     for (auto& w : water)
         for (std::size_t i = 0; i < w.size(); ++i)
@@ -95,6 +96,7 @@ TEST(PorousFlow, PorosityOneIsTheClearWaterSolverBitForBit)
     IsphSettings<2> settings = periodicSettings(n, dx, rho, nu, Vector2(0, 0));
     settings.nu = 1e-4;
     IsphSolver<2> clear(water[0], nullptr, settings, tightPcg(), timers), porous(water[1], nullptr, settings, tightPcg(), timers);
+    porous.addTerm(medium);
     for (int k = 0; k < 50; ++k)
     {
         clear.step(1e-4);

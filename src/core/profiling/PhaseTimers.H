@@ -38,6 +38,14 @@ public:
         Clock::time_point start_;
     };
 
+    // Runs work() and adds its wall time to a phase.
+    template<class Work>
+    void time(std::size_t phase, Work&& work)
+    {
+        Scope s(*this, phase);
+        work();
+    }
+
 private:
     struct Phase
     {

@@ -89,6 +89,7 @@ void SphDemCoupling<Dim>::advance(ParticleSet<Dim>& water, DemSolver<Dim>& dem, 
         PhaseTimers::Scope s(timers_, tPorosity_);
         auto& eps = water.template field<scalar>("porosity");
         porosity_.compute(water, grains, rho_, eps, &porosityRate_);
+        porous_.porosity = &eps;
         minPorosity_ = eps.empty() ? 1.0 : *std::min_element(eps.begin(), eps.end());
     }
     {

@@ -1,5 +1,5 @@
 #pragma once
-// One coupled SPH-DEM step (DESIGN.md §2), driven by isphDem between the water's steps:
+// One coupled SPH-DEM step (doc/coupling.md), driven by the coupled solver before the water's step:
 //   1. porosity eps and its rate d eps/dt at the water particles, from the grains (GrainPorosity)
 //   2. water velocity, porosity and pressure gradient at the grains -> their loads
 //      (GrainFluidExchange: pressure force, drag coefficient scaled by the wetted fraction)
@@ -7,7 +7,7 @@
 //   4. the drag averaged over those sub-cycles goes back to the water as an acceleration
 //      (weights summing to one: the water gets exactly the opposite of the grains' drag)
 // after which the ISPH step uses eps (particle volumes m / (eps rho), div(eps u) = -d eps/dt) and
-// the acceleration. The reaction is explicit on the water, so it bounds the water's step
+// the acceleration: the coupling is a term of the water's equation (WaterTerm.H). The reaction is explicit on the water, so it bounds the water's step
 // (stableDeltaT); the grains' side is implicit and bounds nothing.
 // One-way coupling (coupling oneWay) does steps 2-3 only: the water keeps eps = 1 and no reaction.
 // constant/couplingProperties: CouplingSettings.H; transmissive drag also reads
@@ -19,6 +19,7 @@
 #include "porosity/GrainPorosity.H"
 #include "profiling/PhaseTimers.H"
 #include "solver/DemSolver.H"
+#include "terms/WaterTerm.H"
 
 #include <filesystem>
 #include <memory>
@@ -28,7 +29,7 @@ namespace sphdem
 {
 
 template<int Dim>
-class SphDemCoupling
+class SphDemCoupling : public WaterTerm<Dim>
 {
 public:
     // rho, nu: the water's; gravity for Archimedes' buoyancy (if chosen instead of -V_s grad p);
@@ -51,9 +52,14 @@ public:
     void setWalls(const ParticleSet<Dim>* walls, double volume) { exchange_.setWalls(walls, volume); }
     bool twoWay() const { return settings_.twoWay; }
 
-    // For IsphSolver::setCouplingTerms: valid after advance, indexed like the water.
-    const std::vector<Vector<Dim>>& waterAcceleration() const { return acceleration_; }
-    const std::vector<double>& porosityRate() const { return porosityRate_; }
+    // The water's term (valid after advance, indexed like the water; two-way only): the porosity
+    // from the grains, its rate, and the drag's reaction as an acceleration. advance() brings
+    // them up to date, in its place in the coupled step, so update() has nothing left to do.
+    std::string name() const override { return "grainCoupling"; }
+    void update(ParticleSet<Dim>&) override {}
+    const PorousCoefficients<Dim>* porousMedium() const override { return settings_.twoWay ? &porous_ : nullptr; }
+    const std::vector<Vector<Dim>>* acceleration() const override { return settings_.twoWay ? &acceleration_ : nullptr; }
+    const std::vector<double>* porosityRate() const override { return settings_.twoWay ? &porosityRate_ : nullptr; }
 
     // The water's step limit from the explicit reaction: 1 / (fastest relaxation rate).
     double stableDeltaT() const;
@@ -71,6 +77,7 @@ private:
     GrainLoads<Dim> loads_;
     std::vector<Vector<Dim>> acceleration_;
     std::vector<double> porosityRate_;
+    PorousCoefficients<Dim> porous_;  // eps alone: the grains' drag arrives as the acceleration
     double dragRate_ = 0, minPorosity_ = 1;
     std::size_t nWetted_ = 0, nGrains_ = 0;
 };

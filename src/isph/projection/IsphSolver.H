@@ -6,8 +6,10 @@
 //                 a constant water mass m and stand for the volume m / (eps rho0))
 //                 u* = (u + dt g/c_r + dt (nu_E/c_r) lap u + dt (eps K/c_r) v_s) / D,
 //                 D = 1 + dt eps K/c_r, K = a + b eps |u - v_s| (point-implicit resistance);
-//                 c_r, nu_E and the resistance are optional fields (1, nu, 0 without them: the
-//                 porosity from moving grains, whose drag arrives as a coupling acceleration)
+//                 c_r, nu_E, the resistance and eps come from the water's terms (WaterTerm.H:
+//                 a fixed porous medium, or the porosity from moving grains, whose drag
+//                 arrives as an acceleration); without terms the step is the clear-water one
+//                 bit for bit
 //  2. free surface: apparent density below freeSurfaceThreshold * eps rho0 -> Dirichlet p = 0
 //  3. pressure    lap p / rho0 = div u* / dt + alpha (1 - rho*/(eps rho0)) / dt^2  (alpha: densityRelaxation)
 //                 (porous zones: div(eps kappa grad p) / rho0 = div(eps u*) / dt + eps alpha (...),
@@ -21,17 +23,24 @@
 //                 or corrected (kernel-corrected over the water neighbours: exact for linear p);
 //                 within half a spacing of a wall the velocity into the wall is removed; optional
 //                 particle shifting (Skillen et al. 2013)
+// The stages, one function each, in this order (files: Predictor.C, PressureEquation.C,
+// Corrector.C, Shifting.C): beginStep -> searchNeighbours -> predict -> detectFreeSurface ->
+// assemblePressure -> solvePressure -> correct -> shift -> finishStep.
 // One pair search per step (with a skin) serves every sweep: the predictor reads it at x, and the
 // sweeps after it read the pairs within the support at x*, kept with their kernel values
 // (SupportPairs). The pair loops run on the concrete kernel type (no virtual calls).
 
+#include "IsphConstants.H"
 #include "IsphSettings.H"
 #include "neighbours/SupportPairs.H"
 #include "parallel/ConcurrentUnionFind.H"
 #include "particleSet/ParticleSet.H"
 #include "pressureSolvers/PressureSolver.H"
 #include "profiling/PhaseTimers.H"
+#include "terms/WaterTerm.H"
+#include "walls/WallBoundary.H"
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -50,6 +59,10 @@ struct ImposedWater
     std::vector<double> pressure;
 };
 
+// Why a step stopped where it did: the limit that chose the stable step.
+enum class StepLimit { none, flowCourant, waveCourant, viscous, acceleration };
+const char* stepLimitName(StepLimit limit);
+
 template<int Dim>
 class IsphSolver
 {
@@ -57,9 +70,27 @@ public:
     IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* walls, const IsphSettings<Dim>& settings,
                std::unique_ptr<PressureSolver> pressureSolver, PhaseTimers& timers);
 
-    // Advances the water by dt. Throws FatalError if the pressure solve fails (and the dictionary
-    // says stop) or if a velocity or pressure stops being finite (naming the particle).
+    // Advances the water by dt: the stages below in their order. Throws FatalError if the
+    // pressure solve fails (and the dictionary says stop) or NonFiniteState if a velocity or
+    // pressure stops being finite (naming the particles).
     void step(double dt);
+
+    // The stages of a step, public so that each can be tested alone on a small set; a caller
+    // that is not a test calls step().
+    void beginStep(double dt);       // terms updated; particle volumes m / (eps rho0)
+    void searchNeighbours();         // one pair list, with a skin for the move to x*
+    void predict(double dt);         // u*, x* (resistance point-implicit)
+    void detectFreeSurface();        // support pairs and density at x*; p = 0 rows; floating clusters pinned
+    void assemblePressure(double dt);  // the pressure equation's matrix and right-hand side
+    void solvePressure(double dt);   // its solution (and the failures named)
+    void correct(double dt);         // p from the solution, then applyPressureGradient
+    void applyPressureGradient(double dt);  // u from u* and grad p of the present p
+    void shift(double dt);           // the particle shifts (Skillen et al. 2013)
+    void finishStep(double dt);      // x from u and the shift; the data of the next stable step
+
+    // The water's terms (a porous medium, the grains' coupling): kept by reference, updated at
+    // the start of each step. At most one may define the porous medium.
+    void addTerm(WaterTerm<Dim>& term) { terms_.push_back(&term); }
 
     // Reorders the water by the cells of the step's neighbour search (the same box and size) at
     // its present positions: neighbours lie near each other in memory, and each particle's water
@@ -68,9 +99,9 @@ public:
     // Between steps, before the caller makes its per-water arrays (coupling terms, imposed water).
     void sortByCell();
 
-    // The largest stable step: CFL (maxCo, with flow speed plus surface-wave speed), viscous and
-    // acceleration limits.
-    double stableDeltaT(double maxCo) const;
+    // The largest stable step: CFL (maxCo on the flow speed; maxWaveCo of system/fvSolution on
+    // flow speed plus surface-wave speed), viscous and acceleration limits; `limit` says which.
+    double stableDeltaT(double maxCo, StepLimit* limit = nullptr) const;
 
     const SolverPerformance& lastSolve() const { return lastSolve_; }
     double spacing() const { return dx_; }
@@ -80,11 +111,18 @@ public:
     double courantNumber(double dt) const { return maxSpeed_ * dt / h_; }
     std::size_t nFreeSurface() const { return nSurface_; }
     // Sizes of the last step, for the cost report: the neighbour pairs of the water (with water
-    // and walls, within 1.1 support radii; each pair of water counted under both particles) and
+    // and walls, within the search skin; each pair of water counted under both particles) and
     // the pressure matrix's rows and non-zeros.
     std::size_t nPairs() const { return pairs_.nPairs(); }
     std::size_t nPressureRows() const { return std::size_t(matrix_.rows()); }
     std::size_t nPressureNonZeros() const { return std::size_t(matrix_.nonZeros()); }
+    // What the stages leave, for their tests: u* by water particle, the pressure equation (rows
+    // by pressureRow), the shifts.
+    const std::vector<Vector<Dim>>& predictedVelocity() const { return uStar_; }
+    const SparseMatrix& pressureMatrix() const { return matrix_; }
+    const VectorX& pressureRhs() const { return rhs_; }
+    long pressureRow(std::size_t i) const { return row_[i]; }
+    const std::vector<Vector<Dim>>& shifts() const { return shift_; }
     // The water's kinetic plus potential energy [J] (per metre in 2D), potential counted from
     // the height `datum` along gravity; and the lowest height of water and walls.
     double mechanicalEnergy(double datum) const;
@@ -94,17 +132,6 @@ public:
     // Porous zones: the fastest decay rate (eps/c_r)(a + b|u_r|) of the last step [1/s]; an
     // explicit resistance would need dt < 2 / rate, the point-implicit one needs no limit.
     double resistanceRate() const { return resistanceRate_; }
-    // Bound of nu_E / (c_r nu) for the viscous step limit (1 in clear water).
-    void setMaxViscosityFactor(double f) { maxViscosityFactor_ = f; }
-    // SPH-DEM coupling, per water particle (null: none): an acceleration [m/s^2] in the predictor
-    // (the reaction of the grains' drag) and the porosity's rate of change d eps/dt [1/s] at the
-    // particle, which enters the continuity as div(eps u) = -d eps/dt. Kept by pointer; the
-    // caller refreshes them before each step.
-    void setCouplingTerms(const std::vector<Vector<Dim>>* acceleration, const std::vector<double>* porosityRate)
-    {
-        couplingAcceleration_ = acceleration;
-        porosityRate_ = porosityRate;
-    }
 
     // Particles whose velocity and pressure are given (see ImposedWater); kept by pointer, the
     // caller refreshes it before each step (null: none).
@@ -120,43 +147,80 @@ public:
     void wallForces(std::vector<Vector<Dim>>& pressure, std::vector<Vector<Dim>>& viscous) const;
 
 private:
-    template<class Kernel> void stepWith(const Kernel& kernel, double dt);
-    template<class Kernel> void computeShift(const Kernel& kernel, double dt);
+    // The water's fields for one step (the set's own, looked up once per step).
+    struct Fields
+    {
+        std::vector<Vector<Dim>>* x;
+        std::vector<Vector<Dim>>* u;
+        std::vector<scalar>* p;
+        std::vector<scalar>* rho;
+        std::vector<scalar>* surface;
+        const std::vector<scalar>* mass;
+    };
+    // The terms' contributions to this step, combined (null: absent).
+    struct TermInput
+    {
+        const PorousCoefficients<Dim>* porous = nullptr;
+        const std::vector<Vector<Dim>>* acceleration = nullptr;
+        const std::vector<double>* porosityRate = nullptr;
+    };
+    template<class Kernel> void predictWith(const Kernel& kernel, double dt);
+    template<class Kernel> void densityAtPrediction(const Kernel& kernel);
+    void collectTerms();
+    void setVolumes();
+    void numberPressureRows();
+    void sizePressureRows();
+    void fillPressureRow(std::size_t i, double dt, std::vector<std::pair<int, double>>& row);
+    void refuseNonFiniteSource(double dt) const;
+    void pressuresFromSolution();
+    void liftPinnedClusters();
+    void updateWaveSpeed();
+    void refuseNonFiniteState(double dt);
+    // Throws NonFiniteState: "<n> water particle(s) of set 'w' have a non-finite <what> the step
+    // of <dt> s, the first id <id> at (<its position in positions>)".
+    [[noreturn]] void stopNonFinite(const std::vector<std::size_t>& bad, const std::string& what, double dt,
+                                    const std::vector<Vector<Dim>>& positions) const;
     void pinFloatingClusters(std::vector<scalar>& surface);
     Domain<Dim> searchDomain() const;
     void buildSearchCells();  // all_ = water then walls at their positions, binned into cells_
     void refuseCoincidentWater();  // stops with the first pair of water particles at one point
     // onWall(w, term) receives each wall pair's term V_w (p_i + p_w) grad W of the sum.
     template<class WallTerm>
-    Vector<Dim> conservativeGradient(std::size_t i, double dt, const std::vector<Vector<Dim>>& wallNormal,
-                                     bool porous, WallTerm&& onWall) const;
-    // u_i - u_w for wall particle w at r = x_i - x_w: the water's velocity mirrored across the true
-    // wall surface (Morris et al. 1997), the normal part only for slip walls.
-    Vector<Dim> wallVelocityJump(const Vector<Dim>& ui, const Vector<Dim>& r, std::size_t w) const;
+    Vector<Dim> conservativeGradient(std::size_t i, double dt, WallTerm&& onWall) const;
     Vector<Dim> correctedGradient(std::size_t i) const;
     void findNearestWalls();
     // x*_i - x*_j, the pair's displacement at the predicted positions (all_), for the sweeps over
     // supportPairs_.
     Vector<Dim> predictedDisplacement(std::size_t i, std::size_t j) const { return cells_.domain().displacement(all_[i], all_[j]); }
     bool isImposed(std::size_t i) const { return imposed_ && imposed_->imposed[i]; }
+    bool porous() const { return in_.porous != nullptr; }
+    double porosity(std::size_t i) const { return (*in_.porous->porosity)[i]; }
+    double volumeOf(std::size_t j) const { return j < volume_.size() ? volume_[j] : volume0_; }
+    // 1 / c_r and nu_E / c_r of water particle i (1 in clear water).
+    double inertiaFactor(std::size_t i) const { return in_.porous && !in_.porous->inertia.empty() ? 1.0 / in_.porous->inertia[i] : 1.0; }
+    double viscousFactor(std::size_t i) const
+    {
+        return in_.porous && !in_.porous->viscosityFactor.empty() ? in_.porous->viscosityFactor[i] * inertiaFactor(i) : inertiaFactor(i);
+    }
 
     ParticleSet<Dim>& fluid_;
-    const ParticleSet<Dim>* walls_;
-    const std::vector<Vector<Dim>>* wallNormal_ = nullptr;  // the walls' fields (static)
-    const std::vector<double>* wallDistance_ = nullptr;
+    WallBoundary<Dim> walls_;
     IsphSettings<Dim> settings_;
     std::unique_ptr<PressureSolver> pressureSolver_;
     PhaseTimers& timers_;
     std::size_t tNeighbours_, tPredictor_, tAssembly_, tSolve_, tCorrector_;
+    std::vector<WaterTerm<Dim>*> terms_;
+    TermInput in_;
+    std::vector<Vector<Dim>> termAcceleration_;  // the sum, where more than one term gives one
+    Fields f_{};
 
-    double dx_ = 0, h_ = 0, support_ = 0, n0_ = 0, volume0_ = 0, laplacianScale_ = 1;
+    double dx_ = 0, h_ = 0, support_ = 0, n0_ = 0, volume0_ = 0, laplacianScale_ = 1, eta2_ = 0, shiftW0_ = 0;
     double lastDt_ = 0;
     bool sortedSinceStep_ = false;  // the last step's pairs name the water's old order
     double maxSpeed_ = 0, maxAcceleration_ = 0, waveSpeed_ = 0, resistanceRate_ = 0, maxViscosityFactor_ = 1;
     std::size_t nSurface_ = 0;
+    long nonFinite_ = 0;  // water whose corrected velocity is not finite (counted apart: std::max drops a NaN)
     SolverPerformance lastSolve_;
-    const std::vector<Vector<Dim>>* couplingAcceleration_ = nullptr;
-    const std::vector<double>* porosityRate_ = nullptr;
     const ImposedWater<Dim>* imposed_ = nullptr;  // null, or sized like the water (checked each step)
 
     // Work arrays kept between steps (no allocation once sizes settle).
@@ -174,13 +238,11 @@ private:
     std::vector<int> rowLength_;  // of the pressure matrix, by water particle
     std::vector<std::size_t> sortOrder_;
     CellList<Dim> cells_;
-    PairList pairs_;                 // at the step's start, within 1.1 support radii
+    PairList pairs_;                 // at the step's start, within the search skin
     SupportPairs<Dim> supportPairs_;  // of pairs_, within the support at the predicted positions
     SparseMatrix matrix_;
     VectorX rhs_, pressure_;
 };
 
-extern template class IsphSolver<2>;
-extern template class IsphSolver<3>;
 
 }  // namespace sphdem
