@@ -5,3 +5,4 @@ sphdem_test(testImposedWater SOURCES testImposedWater.C DEPENDS isph LABELS isph
 sphdem_test(testIsphRestart SOURCES testIsphRestart.C DEPENDS isph LABELS isph)
 sphdem_test(testEnergyGuard SOURCES testEnergyGuard.C DEPENDS isph LABELS isph)
 sphdem_test(testSortByCell SOURCES testSortByCell.C DEPENDS isph LABELS isph)
+sphdem_test(testIsphStages SOURCES testIsphStages.C DEPENDS isph LABELS isph)
