@@ -32,8 +32,21 @@ struct Ergun : DragModel
 };
 
 using DragTable = RunTimeSelectionTable<DragModel, double>;
-const bool registered = DragTable::add("constant", [](double c) { return std::make_unique<Constant>(c); })
+const bool registered = DragTable::add("constant", &DragTable::construct<Constant>)
                      && DragTable::add("Ergun", [](double c) { return std::make_unique<Ergun>(c); });
+
+// A second table of the same base and signature, listed in its own order.
+struct Ranked;
+using RankedTable = RunTimeSelectionTable<Tagged<Ranked, DragModel>, double>;
+
+}  // namespace
+
+addToRunTimeSelectionTable(RankedTable, "zeta", &RankedTable::construct<Constant>, 0)
+addToRunTimeSelectionTable(RankedTable, "beta", &RankedTable::construct<Ergun>, 1)
+addToRunTimeSelectionTable(RankedTable, "alpha", &RankedTable::construct<Constant>, 1)
+
+namespace
+{
 
 }  // namespace
 
@@ -64,4 +77,16 @@ TEST(RunTimeSelection, namedEnumerations)
     EXPECT_EQ(selectNamedOrDefault<Mode>(d, "absent", {{"a", Mode::a}}, "mode", Mode::a), Mode::a);
     const std::string e = errorOf([&] { selectNamed<Mode>(d, "bad", {{"a", Mode::a}, {"b", Mode::b}}, "mode"); });
     EXPECT_NE(e.find("x:2: entry 'bad': Unknown mode type 'c'. Valid mode types are: (a b)"), std::string::npos) << e;
+}
+
+TEST(RunTimeSelection, ranksOrderTheListingAndTagsSeparateTables)
+{
+    EXPECT_EQ(RankedTable::names(), (std::vector<std::string>{"zeta", "alpha", "beta"}));
+    const Dictionary d = Dictionary::parse("drag beta;\nbad gamma;\n", "constant/couplingProperties");
+    EXPECT_DOUBLE_EQ(RankedTable::NewOrDefault("drag", d, "absent", "zeta", 3.0)->coefficient(0.4), 3.0);
+    EXPECT_NEAR(RankedTable::NewOrDefault("drag", d, "drag", "zeta", 3.0)->coefficient(0.4), 150 * 0.36 / 0.064, 1e-12);
+    const std::string e = errorOf([&] { RankedTable::NewOrDefault("drag", d, "bad", "zeta", 0.0); });
+    EXPECT_NE(e.find("constant/couplingProperties:2: entry 'bad': Unknown drag type 'gamma'"), std::string::npos) << e;
+    EXPECT_NE(e.find("Valid drag types are: (zeta alpha beta)"), std::string::npos) << e;
+    EXPECT_EQ(DragTable::names(), (std::vector<std::string>{"Ergun", "constant"}));
 }
