@@ -1,6 +1,8 @@
 sphdem_library(porosityModels
     SOURCES
         resistance/ResistanceModel.C
+        resistance/DarcyForchheimer.C
+        resistance/NoResistance.C
         field/PorosityField.C
         field/PorosityRegions.C
         PorousMedium.C

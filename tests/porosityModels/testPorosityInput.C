@@ -144,3 +144,16 @@ TEST(PorosityInput, FieldInterpolation)
     f.at(Vector2(0.3, 0.7), e, d);
     EXPECT_EQ(e, 1.0) << "exactly clear";
 }
+
+// Every closure adds itself to the table from its own file: the table is what an unknown name is
+// answered with, and each name in it builds the closure of that name.
+TEST(PorosityInput, closuresAreTheRegisteredTable)
+{
+    EXPECT_EQ(ResistanceModel::Table::names(), (std::vector<std::string>{"Engelund", "Ergun", "Jensen2014", "none", "vanGent"}));
+    EXPECT_EQ(ResistanceModel::names(), ResistanceModel::Table::names());
+    for (const std::string& name : ResistanceModel::Table::names())
+        EXPECT_EQ(ResistanceModel::New(Dictionary::parse("resistanceModel " + name + ";", "p"))->name(), name);
+    const std::string m = errorOf([] { ResistanceModel::New(Dictionary::parse("resistanceModel ergun;", "p")); });
+    EXPECT_NE(m.find("(did you mean 'Ergun'?). Valid resistanceModel types are: " + listNames(ResistanceModel::Table::names())),
+              std::string::npos) << m;
+}

@@ -13,6 +13,7 @@
 // a ~ nu/d^2, b ~ 1/d (the transmissive drag relies on it to average them over the water).
 
 #include "dictionary/Dictionary.H"
+#include "runTimeSelection/RunTimeSelection.H"
 
 #include <memory>
 #include <string>
@@ -35,9 +36,14 @@ public:
     static std::unique_ptr<ResistanceModel> New(const Dictionary& dict);
     static std::vector<std::string> names();
 
+    // Each closure adds itself (its factory reads the porosityProperties dictionary).
+    using Table = RunTimeSelectionTable<ResistanceModel, const Dictionary&>;
+
     virtual std::string name() const = 0;
     virtual ResistanceCoefficients coefficients(double porosity, double diameter, double nu) const = 0;
     virtual std::string describe() const = 0;
 };
+
+extern template class RunTimeSelectionTable<ResistanceModel, const Dictionary&>;
 
 }  // namespace sphdem
