@@ -1,6 +1,10 @@
 sphdem_library(coupling
     SOURCES
         drag/DragModel.C
+        drag/DiFeliceDrag.C
+        drag/GidaspowDrag.C
+        drag/StokesDrag.C
+        drag/TransmissiveDrag.C
         porosity/GrainPorosity.C
         exchange/GrainFluidExchange.C
         CouplingSettings.C

@@ -123,3 +123,19 @@ TEST(DragModels, BadNamesAndMissingClosureAreRefused)
     const std::string missing = errorOf([&] { DragModel::New(transmissive, nullptr, rho, nu); });
     EXPECT_NE(missing.find("constant/porosityProperties"), std::string::npos) << missing;
 }
+
+// Every law adds itself to the table from its own file; the transmissive law, the only one that
+// needs a porous closure, offers the others from that table when the case has none.
+TEST(DragModels, LawsAreTheRegisteredTable)
+{
+    EXPECT_EQ(DragModel::Table::names(), (std::vector<std::string>{"DiFelice", "Gidaspow", "Stokes", "transmissive"}));
+    EXPECT_EQ(DragModel::names(), DragModel::Table::names());
+    for (const std::string& name : DragModel::Table::names()) EXPECT_EQ(drag(name)->name(), name);
+    const Dictionary coupling = Dictionary::parse("dragModel stokes;", "constant/couplingProperties");
+    const std::string unknown = errorOf([&] { DragModel::New(coupling, nullptr, rho, nu); });
+    EXPECT_NE(unknown.find("(did you mean 'Stokes'?). Valid dragModel types are: " + listNames(DragModel::Table::names())),
+              std::string::npos) << unknown;
+    const Dictionary transmissive = Dictionary::parse("dragModel transmissive;", "constant/couplingProperties");
+    const std::string missing = errorOf([&] { DragModel::New(transmissive, nullptr, rho, nu); });
+    EXPECT_NE(missing.find("or choose (DiFelice Gidaspow Stokes)"), std::string::npos) << missing;
+}

@@ -23,6 +23,7 @@
 // A(eps) is convex (Ergun's ~ (1 - eps)/eps), so A at the averaged eps would understate the drag.
 
 #include "dictionary/Dictionary.H"
+#include "runTimeSelection/RunTimeSelection.H"
 #include "resistance/ResistanceModel.H"
 
 #include <memory>
@@ -55,6 +56,10 @@ public:
     static std::unique_ptr<DragModel> New(const Dictionary& coupling, const Dictionary* porosity, double rho, double nu);
     static std::vector<std::string> names();
 
+    // Each law adds itself, with the factory New's arguments are passed to.
+    using Table = RunTimeSelectionTable<DragModel, const Dictionary& /*coupling*/, const Dictionary* /*porosity*/,
+                                        double /*rho*/, double /*nu*/>;
+
     virtual std::string name() const = 0;
     virtual double coefficient(const DragInput& in) const = 0;  // beta [kg/s]
 
@@ -63,6 +68,13 @@ public:
     virtual ClosureFactors factors(double /*porosity*/) const { return {}; }
     // beta from (averaged) factors, for a grain of diameter d at slip speed s.
     static double separableCoefficient(const ClosureFactors& f, double rho, double d, double s);
+
+protected:
+    // Below this porosity distance from 1 the 1/(1 - eps) of the per-grain laws is evaluated at it:
+    // the bed laws' numerators vanish there at least as fast, so beta stays finite.
+    static constexpr double dilute = 1e-9;
 };
+
+extern template class RunTimeSelectionTable<DragModel, const Dictionary&, const Dictionary*, double, double>;
 
 }  // namespace sphdem
