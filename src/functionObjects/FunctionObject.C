@@ -1,11 +1,5 @@
 #include "FunctionObject.H"
 
-#include "forces/Forces.H"
-#include "front/Front.H"
-#include "grainStatistics/GrainStatistics.H"
-#include "probes/Probes.H"
-#include "waterLevel/WaterLevel.H"
-
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
@@ -79,24 +73,20 @@ void FunctionObject<Dim>::execute(const RunState<Dim>& s)
 template<int Dim>
 std::vector<std::string> FunctionObject<Dim>::names()
 {
-    return {"forces", "front", "grainStatistics", "probes", "waterLevel"};
+    return Table::names();
 }
 
 template<int Dim>
 std::unique_ptr<FunctionObject<Dim>> FunctionObject<Dim>::New(const std::string& name, const Dictionary& dict,
                                                              const FunctionObjectContext& context)
 {
-    const std::string type = dict.get<std::string>("type");
-    if (type == "forces") return std::make_unique<Forces<Dim>>(name, dict, context);
-    if (type == "front") return std::make_unique<Front<Dim>>(name, dict, context);
-    if (type == "grainStatistics") return std::make_unique<GrainStatistics<Dim>>(name, dict, context);
-    if (type == "probes") return std::make_unique<Probes<Dim>>(name, dict, context);
-    if (type == "waterLevel") return std::make_unique<WaterLevel<Dim>>(name, dict, context);
-    const Entry* e = dict.find("type");
-    unknownSelection("function object", type, names(), e->file, e->line, dict.where("type"));
+    return Table::New("function object", dict, "type", name, dict, context);
 }
 
 template class FunctionObject<2>;
 template class FunctionObject<3>;
+// The one instance of each dimension's table (FunctionObject.H declares them extern).
+template class RunTimeSelectionTable<FunctionObject<2>, const std::string&, const Dictionary&, const FunctionObjectContext&>;
+template class RunTimeSelectionTable<FunctionObject<3>, const std::string&, const Dictionary&, const FunctionObjectContext&>;
 
 }  // namespace sphdem

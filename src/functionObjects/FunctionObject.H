@@ -8,7 +8,8 @@
 // and written to postProcessing/<name>/<startTime>/<name>.dat: a comment header naming the
 // columns, then one line per measurement, flushed as written (a killed run keeps every line
 // before). A restart writes into a new <startTime> folder, so nothing written before is touched.
-// Types (see FunctionObject<Dim>::names): probes, waterLevel, forces, front, grainStatistics.
+// Types (see FunctionObject<Dim>::names; each adds itself to Table in its own file): probes,
+// waterLevel, forces, front, grainStatistics.
 //   writeControl  timeStep           every writeInterval steps (the default, interval 1)
 //                 writeTime          with the fields (controlDict's writeControl)
 //                 runTime            every writeInterval seconds of simulated time, at the first
@@ -18,6 +19,7 @@
 
 #include "dictionary/Dictionary.H"
 #include "particleSet/ParticleSet.H"
+#include "runTimeSelection/RunTimeSelection.H"
 
 #include <filesystem>
 #include <fstream>
@@ -73,6 +75,7 @@ public:
 
     static std::unique_ptr<FunctionObject> New(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context);
     static std::vector<std::string> names();
+    using Table = RunTimeSelectionTable<FunctionObject, const std::string&, const Dictionary&, const FunctionObjectContext&>;
 
     const std::string& name() const { return name_; }
     const std::filesystem::path& file() const { return file_; }
@@ -115,5 +118,7 @@ private:
 
 extern template class FunctionObject<2>;
 extern template class FunctionObject<3>;
+extern template class RunTimeSelectionTable<FunctionObject<2>, const std::string&, const Dictionary&, const FunctionObjectContext&>;
+extern template class RunTimeSelectionTable<FunctionObject<3>, const std::string&, const Dictionary&, const FunctionObjectContext&>;
 
 }  // namespace sphdem

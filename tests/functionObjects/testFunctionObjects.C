@@ -319,3 +319,16 @@ TEST(FunctionObjects, WallsCountAsFilledSpaceInTheSampler)
     EXPECT_NEAR(withWalls, 1, 0.02);
     EXPECT_LT(without, 0.8);
 }
+
+// Every type adds itself to the tables of both dimensions from its own file; an unknown type is
+// answered with that table.
+TEST(FunctionObjects, TypesAreTheRegisteredTable)
+{
+    const std::vector<std::string> types{"forces", "front", "grainStatistics", "probes", "waterLevel"};
+    EXPECT_EQ(FunctionObject<2>::Table::names(), types);
+    EXPECT_EQ(FunctionObject<3>::Table::names(), types);
+    EXPECT_EQ(FunctionObject<2>::names(), types);
+    const Dictionary d = Dictionary::parse("type front2;", "system/controlDict");
+    const std::string e = errorOf([&] { FunctionObject<3>::New("f", d, {".", "0"}); });
+    EXPECT_NE(e.find("(did you mean 'front'?). Valid function object types are: " + listNames(types)), std::string::npos) << e;
+}

@@ -90,4 +90,7 @@ std::vector<double> Forces<Dim>::measure(const RunState<Dim>& s)
 template class Forces<2>;
 template class Forces<3>;
 
+addToRunTimeSelectionTable(FunctionObject<2>::Table, "forces", &FunctionObject<2>::Table::construct<Forces<2>>)
+addToRunTimeSelectionTable(FunctionObject<3>::Table, "forces", &FunctionObject<3>::Table::construct<Forces<3>>)
+
 }  // namespace sphdem

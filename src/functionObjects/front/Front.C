@@ -85,4 +85,7 @@ std::vector<double> Front<Dim>::measure(const RunState<Dim>& s)
 template class Front<2>;
 template class Front<3>;
 
+addToRunTimeSelectionTable(FunctionObject<2>::Table, "front", &FunctionObject<2>::Table::construct<Front<2>>)
+addToRunTimeSelectionTable(FunctionObject<3>::Table, "front", &FunctionObject<3>::Table::construct<Front<3>>)
+
 }  // namespace sphdem

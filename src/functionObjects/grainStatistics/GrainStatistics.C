@@ -49,4 +49,7 @@ std::vector<double> GrainStatistics<Dim>::measure(const RunState<Dim>& s)
 template class GrainStatistics<2>;
 template class GrainStatistics<3>;
 
+addToRunTimeSelectionTable(FunctionObject<2>::Table, "grainStatistics", &FunctionObject<2>::Table::construct<GrainStatistics<2>>)
+addToRunTimeSelectionTable(FunctionObject<3>::Table, "grainStatistics", &FunctionObject<3>::Table::construct<GrainStatistics<3>>)
+
 }  // namespace sphdem

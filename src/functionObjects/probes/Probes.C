@@ -61,4 +61,7 @@ std::vector<double> Probes<Dim>::measure(const RunState<Dim>& s)
 template class Probes<2>;
 template class Probes<3>;
 
+addToRunTimeSelectionTable(FunctionObject<2>::Table, "probes", &FunctionObject<2>::Table::construct<Probes<2>>)
+addToRunTimeSelectionTable(FunctionObject<3>::Table, "probes", &FunctionObject<3>::Table::construct<Probes<3>>)
+
 }  // namespace sphdem

@@ -71,4 +71,7 @@ std::vector<double> WaterLevel<Dim>::measure(const RunState<Dim>& s)
 template class WaterLevel<2>;
 template class WaterLevel<3>;
 
+addToRunTimeSelectionTable(FunctionObject<2>::Table, "waterLevel", &FunctionObject<2>::Table::construct<WaterLevel<2>>)
+addToRunTimeSelectionTable(FunctionObject<3>::Table, "waterLevel", &FunctionObject<3>::Table::construct<WaterLevel<3>>)
+
 }  // namespace sphdem
