@@ -3,6 +3,7 @@
 
 #include "DemTestCase.H"
 #include "error/NonFiniteState.H"
+#include "walls/PlaneWall.H"
 
 #include <gtest/gtest.h>
 
@@ -163,4 +164,20 @@ TEST(DemSafety, NonFiniteLoadNamesTheGrain)
         EXPECT_EQ(c.grains.id()[e.particles()[0]], 1) << e.what();
         EXPECT_TRUE(c.grains.position()[e.particles()[0]].allFinite());
     }
+}
+
+// Every wall type adds itself to the tables of both dimensions from its own file; a missing or
+// unknown type is answered with that table.
+TEST(DemSafety, WallTypesAreTheRegisteredTable)
+{
+    const std::vector<std::string> types{"box", "plane", "triSurfaceMesh"};
+    EXPECT_EQ(Wall<2>::Table::names(), types);
+    EXPECT_EQ(Wall<3>::Table::names(), types);
+    EXPECT_EQ(Wall<3>::typeNames(), types);
+    const Dictionary plane = Dictionary::parse("type plane; point (0 0 0); normal (0 0 1);", "constant/demProperties");
+    EXPECT_NE(dynamic_cast<PlaneWall<3>*>(Wall<3>::New("floor", plane, ".").get()), nullptr);
+    std::string m = sphdem::test::errorOf([] { Wall<2>::New("w", Dictionary::parse("type planes;", "d"), "."); });
+    EXPECT_NE(m.find("(did you mean 'plane'?). Valid wall types are: " + listNames(types)), std::string::npos) << m;
+    m = sphdem::test::errorOf([] { Wall<2>::New("w", Dictionary::parse("point (0 0);", "d"), "."); });
+    EXPECT_NE(m.find("expected one of " + listNames(types)), std::string::npos) << m;
 }

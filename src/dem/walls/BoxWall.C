@@ -79,4 +79,7 @@ void BoxWall<Dim>::collectAtRest(const std::vector<Vector<Dim>>& x, const std::v
 template class BoxWall<2>;
 template class BoxWall<3>;
 
+addToRunTimeSelectionTable(Wall<2>::Table, "box", &Wall<2>::constructWithoutCase<BoxWall<2>>)
+addToRunTimeSelectionTable(Wall<3>::Table, "box", &Wall<3>::constructWithoutCase<BoxWall<3>>)
+
 }  // namespace sphdem

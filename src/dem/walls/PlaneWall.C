@@ -41,4 +41,7 @@ void PlaneWall<Dim>::collectAtRest(const std::vector<Vector<Dim>>& x, const std:
 template class PlaneWall<2>;
 template class PlaneWall<3>;
 
+addToRunTimeSelectionTable(Wall<2>::Table, "plane", &Wall<2>::constructWithoutCase<PlaneWall<2>>)
+addToRunTimeSelectionTable(Wall<3>::Table, "plane", &Wall<3>::constructWithoutCase<PlaneWall<3>>)
+
 }  // namespace sphdem

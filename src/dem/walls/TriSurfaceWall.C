@@ -238,4 +238,7 @@ void TriSurfaceWall<Dim>::collectAtRest(const std::vector<Vector<Dim>>& x, const
 template class TriSurfaceWall<2>;
 template class TriSurfaceWall<3>;
 
+addToRunTimeSelectionTable(Wall<2>::Table, "triSurfaceMesh", &Wall<2>::Table::construct<TriSurfaceWall<2>>)
+addToRunTimeSelectionTable(Wall<3>::Table, "triSurfaceMesh", &Wall<3>::Table::construct<TriSurfaceWall<3>>)
+
 }  // namespace sphdem

@@ -1,8 +1,5 @@
 #include "Wall.H"
 
-#include "BoxWall.H"
-#include "PlaneWall.H"
-#include "TriSurfaceWall.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
@@ -27,23 +24,18 @@ Wall<Dim>::Wall(std::string name, const Dictionary& dict) : name_(std::move(name
 }
 
 template<int Dim>
-const std::vector<std::string>& Wall<Dim>::typeNames()
+std::vector<std::string> Wall<Dim>::typeNames()
 {
-    static const std::vector<std::string> names{"box", "plane", "triSurfaceMesh"};
-    return names;
+    return Table::names();
 }
 
 template<int Dim>
 std::unique_ptr<Wall<Dim>> Wall<Dim>::New(const std::string& name, const Dictionary& dict,
                                           const std::filesystem::path& caseDir)
 {
-    const Entry* e = dict.find("type");
-    if (!e) throw FatalError(dict.file(), dict.line(), dict.where("type") + " is missing: expected one of " + listNames(typeNames()));
-    const std::string type = dict.get<std::string>("type");
-    if (type == "plane") return std::make_unique<PlaneWall<Dim>>(name, dict);
-    if (type == "box") return std::make_unique<BoxWall<Dim>>(name, dict);
-    if (type == "triSurfaceMesh") return std::make_unique<TriSurfaceWall<Dim>>(name, dict, caseDir);
-    unknownSelection("wall", type, typeNames(), e->file, e->line, dict.where("type"));
+    if (!dict.found("type"))
+        throw FatalError(dict.file(), dict.line(), dict.where("type") + " is missing: expected one of " + listNames(typeNames()));
+    return Table::New("wall", dict, "type", name, dict, caseDir);
 }
 
 template<int Dim>
@@ -67,5 +59,8 @@ void Wall<Dim>::collect(const std::vector<Vector<Dim>>& x, const std::vector<dou
 
 template class Wall<2>;
 template class Wall<3>;
+// The one instance of each dimension's table (Wall.H declares them extern).
+template class RunTimeSelectionTable<Wall<2>, const std::string&, const Dictionary&, const std::filesystem::path&>;
+template class RunTimeSelectionTable<Wall<3>, const std::string&, const Dictionary&, const std::filesystem::path&>;
 
 }  // namespace sphdem

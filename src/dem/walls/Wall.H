@@ -8,6 +8,7 @@
 
 #include "dictionary/Dictionary.H"
 #include "primitives/Vector.H"
+#include "runTimeSelection/RunTimeSelection.H"
 
 #include <filesystem>
 #include <memory>
@@ -36,7 +37,17 @@ public:
     // Builds the wall of dict's "type"; STL files are looked up in <case>/constant/triSurface.
     static std::unique_ptr<Wall> New(const std::string& name, const Dictionary& dict,
                                      const std::filesystem::path& caseDir);
-    static const std::vector<std::string>& typeNames();
+    static std::vector<std::string> typeNames();
+    // Each wall type adds itself in its own file.
+    using Table = RunTimeSelectionTable<Wall, const std::string& /*name*/, const Dictionary&,
+                                        const std::filesystem::path& /*caseDir*/>;
+    // The factory of a wall type that has no use for the case directory.
+    template<class Model>
+    static std::unique_ptr<Wall> constructWithoutCase(const std::string& name, const Dictionary& dict,
+                                                      const std::filesystem::path&)
+    {
+        return std::make_unique<Model>(name, dict);
+    }
 
     const std::string& name() const { return name_; }
     virtual std::string describe() const = 0;
@@ -67,5 +78,7 @@ private:
 
 extern template class Wall<2>;
 extern template class Wall<3>;
+extern template class RunTimeSelectionTable<Wall<2>, const std::string&, const Dictionary&, const std::filesystem::path&>;
+extern template class RunTimeSelectionTable<Wall<3>, const std::string&, const Dictionary&, const std::filesystem::path&>;
 
 }  // namespace sphdem
