@@ -1,6 +1,9 @@
 sphdem_library(isph
     SOURCES
         pressureSolvers/PressureSolver.C
+        pressureSolvers/AutoSolver.C
+        pressureSolvers/CholmodSolver.C
+        pressureSolvers/EigenIterativeSolvers.C
         pressureSolvers/HypreAmgSolver.C
         pressureSolvers/PcgSolver.C
         pressureSolvers/AggregationAmg.C

@@ -239,3 +239,19 @@ TEST(PressureSolvers, autoTakesMultigridWhenDiagonalCgStruggles3D)
     EXPECT_LT(second.iterations, first.iterations);
     std::cout << "diagonal CG " << first.iterations << " iterations, then GAMG " << second.iterations << "\n";
 }
+
+// Every solver and preconditioner adds itself from its own file, with its place in the list;
+// each solver's preconditioners are its own table.
+TEST(PressureSolvers, solversAndPreconditionersAreTheRegisteredTables)
+{
+    EXPECT_EQ(PressureSolver::Table::names(), (std::vector<std::string>{"PCG", "PBiCGStab", "CHOLMOD"}));
+    EXPECT_EQ(PressureSolver::PcgPreconditioners::names(),
+              (std::vector<std::string>{"auto", "diagonal", "DIC", "GAMG", "BoomerAMG", "none"}));
+    EXPECT_EQ(PressureSolver::PBiCGStabPreconditioners::names(), (std::vector<std::string>{"diagonal", "DILU"}));
+    std::string e = errorOf([] { solver("solver PBiCGStab; preconditioner DIC;"); });
+    EXPECT_NE(e.find("Valid preconditioner types are: " + listNames(PressureSolver::PBiCGStabPreconditioners::names())),
+              std::string::npos) << e;
+    e = errorOf([] { solver("solver pcg;"); });
+    EXPECT_NE(e.find("(did you mean 'PCG'?). Valid pressure solver types are: " + listNames(PressureSolver::Table::names())),
+              std::string::npos) << e;
+}

@@ -184,3 +184,7 @@ SolverPerformance HypreAmgSolver::solve(const SparseMatrix& A, const VectorX& b,
 }
 
 }  // namespace sphdem
+
+// PCG's preconditioner BoomerAMG (rank: its place in PressureSolver.H's list).
+addToRunTimeSelectionTable(sphdem::PressureSolver::PcgPreconditioners, "BoomerAMG",
+    &sphdem::PressureSolver::PcgPreconditioners::construct<sphdem::HypreAmgSolver>, 4)

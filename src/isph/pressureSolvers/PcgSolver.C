@@ -127,3 +127,11 @@ SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, Vect
 }
 
 }  // namespace sphdem
+
+// PCG's preconditioners diagonal and GAMG (their rank: the place in PressureSolver.H's list).
+addToRunTimeSelectionTable(sphdem::PressureSolver::PcgPreconditioners, "diagonal", [](const sphdem::Dictionary& d) {
+    return std::make_unique<sphdem::PcgSolver>(d, sphdem::PcgSolver::Preconditioner::diagonal);
+}, 1)
+addToRunTimeSelectionTable(sphdem::PressureSolver::PcgPreconditioners, "GAMG", [](const sphdem::Dictionary& d) {
+    return std::make_unique<sphdem::PcgSolver>(d, sphdem::PcgSolver::Preconditioner::GAMG);
+}, 3)

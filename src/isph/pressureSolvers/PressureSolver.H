@@ -7,10 +7,13 @@
 //              BoomerAMG (hypre's algebraic multigrid, hierarchy kept across steps) | none
 //   PBiCGStab  BiCGSTAB; preconditioner diagonal | DILU (incomplete LU)
 //   CHOLMOD    SuiteSparse's supernodal Cholesky (direct; small 2D cases)
+// Each solver and preconditioner adds itself to its table in its own file (rank: its place in the
+// list above, which is the order an unknown name is answered with).
 // The matrix is symmetric positive definite and row-major, so Eigen's sparse products run on all
 // threads. Residuals are normalised by |b| as OpenFOAM's are by its norm factor.
 
 #include "dictionary/Dictionary.H"
+#include "runTimeSelection/RunTimeSelection.H"
 
 #include <Eigen/Sparse>
 
@@ -44,6 +47,10 @@ struct SolverPerformance
     void print(std::ostream& os, const std::string& field) const;
 };
 
+// Tell apart the tables of each Krylov solver's preconditioners.
+struct PcgPreconditionerTag;
+struct PBiCGStabPreconditionerTag;
+
 class PressureSolver
 {
 public:
@@ -56,6 +63,12 @@ public:
     // Reads solvers.<field> from fvSolution; an unknown solver or preconditioner lists the valid ones.
     static std::unique_ptr<PressureSolver> New(const Dictionary& fvSolution, const std::string& field);
 
+    // solver <name>, from solvers.<field>; PCG and PBiCGStab then select from their preconditioners.
+    using Table = RunTimeSelectionTable<PressureSolver, const Dictionary&>;
+    using PcgPreconditioners = RunTimeSelectionTable<Tagged<PcgPreconditionerTag, PressureSolver>, const Dictionary&>;
+    using PBiCGStabPreconditioners =
+        RunTimeSelectionTable<Tagged<PBiCGStabPreconditionerTag, PressureSolver>, const Dictionary&>;
+
     bool stopOnFailure() const { return stopOnFailure_; }
 
 protected:
@@ -63,6 +76,12 @@ protected:
     long maxIter_ = 1000;
     bool stopOnFailure_ = true;
     void readControls(const Dictionary& dict);
+    // |b - A x| / |b| (|A x| where b = 0), as the solvers report it.
+    static double residual(const SparseMatrix& A, const VectorX& b, const VectorX& x);
 };
+
+extern template class RunTimeSelectionTable<PressureSolver, const Dictionary&>;
+extern template class RunTimeSelectionTable<Tagged<PcgPreconditionerTag, PressureSolver>, const Dictionary&>;
+extern template class RunTimeSelectionTable<Tagged<PBiCGStabPreconditionerTag, PressureSolver>, const Dictionary&>;
 
 }  // namespace sphdem
