@@ -112,3 +112,16 @@ TEST(Kernels, runTimeSelection)
         EXPECT_NE(m.find("Valid kernel types are: (cubicSpline quinticSpline WendlandC2 WendlandC4)"), std::string::npos) << m;
     }
 }
+
+// The names, the selection and the dispatch are one list (KernelList): each listed name selects
+// and dispatches to the kernel of that name, in both dimensions.
+TEST(Kernels, namesSelectionAndDispatchAreOneTable)
+{
+    EXPECT_EQ(kernelNames(), (std::vector<std::string>{"cubicSpline", "quinticSpline", "WendlandC2", "WendlandC4"}));
+    for (const std::string& name : kernelNames())
+    {
+        const KernelType type = readKernelType(Dictionary::parse("kernel " + name + ";", "system/sphSchemes"), "kernel");
+        EXPECT_EQ(withKernel<2>(type, 1.0, [](const auto& k) { return std::string(std::decay_t<decltype(k)>::typeName); }), name);
+        EXPECT_EQ(withKernel<3>(type, 1.0, [](const auto& k) { return std::string(std::decay_t<decltype(k)>::typeName); }), name);
+    }
+}

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace sphdem
@@ -132,6 +133,12 @@ inline Vector<Dim> gradW(const Kernel& kernel, const Vector<Dim>& rij, double r)
     return r > 0 ? Vector<Dim>(kernel.dWdr(r) / r * rij) : Vector<Dim>::Zero();
 }
 
+// The kernels, in the order their names are listed: the one table that the names (kernelNames),
+// the selection (readKernelType) and the dispatch (withKernel) are all read from. A new kernel is
+// a struct above, an entry here and its KernelType (the position in this list).
+template<int Dim>
+using KernelList = std::tuple<CubicSpline<Dim>, QuinticSpline<Dim>, WendlandC2<Dim>, WendlandC4<Dim>>;
+
 enum class KernelType { cubicSpline, quinticSpline, WendlandC2, WendlandC4 };
 
 // Valid names, for messages and -help.
@@ -140,18 +147,16 @@ const std::vector<std::string>& kernelNames();
 KernelType readKernelType(const Dictionary& dict, const std::string& key);
 double supportRatio(KernelType type);
 
-// Calls f(kernel) with the concrete kernel type selected at run time.
-template<int Dim, class F>
+// Calls f(kernel) with the concrete kernel type selected at run time: KernelList's entry I.
+template<int Dim, std::size_t I = 0, class F>
 decltype(auto) withKernel(KernelType type, double h, F&& f)
 {
-    switch (type)
+    using Kernel = std::tuple_element_t<I, KernelList<Dim>>;
+    if constexpr (I + 1 < std::tuple_size_v<KernelList<Dim>>)
     {
-        case KernelType::quinticSpline: return f(QuinticSpline<Dim>(h));
-        case KernelType::WendlandC2: return f(WendlandC2<Dim>(h));
-        case KernelType::WendlandC4: return f(WendlandC4<Dim>(h));
-        case KernelType::cubicSpline: break;
+        if (std::size_t(type) != I) return withKernel<Dim, I + 1>(type, h, std::forward<F>(f));
     }
-    return f(CubicSpline<Dim>(h));
+    return f(Kernel(h));
 }
 
 }  // namespace sphdem
