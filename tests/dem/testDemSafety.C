@@ -181,3 +181,25 @@ TEST(DemSafety, WallTypesAreTheRegisteredTable)
     m = sphdem::test::errorOf([] { Wall<2>::New("w", Dictionary::parse("point (0 0);", "d"), "."); });
     EXPECT_NE(m.find("expected one of " + listNames(types)), std::string::npos) << m;
 }
+
+// The contact laws stay compile-time composed; each law family's names are one table, which both
+// the selection and its error list are read from.
+TEST(DemSafety, ContactLawNamesAreTheirTables)
+{
+    const auto names = [](const auto& table) {
+        std::vector<std::string> n;
+        for (const auto& item : table) n.push_back(item.first);
+        return n;
+    };
+    const auto error = [](const std::string& entry) {
+        return sphdem::test::errorOf([&] { ContactModel::read(Dictionary::parse("contactModel { " + entry + " }", "d")); });
+    };
+    EXPECT_EQ(names(normalLawNames()), (std::vector<std::string>{"linear", "hertz"}));
+    EXPECT_NE(error("normal hooke;").find("types are: " + listNames(names(normalLawNames()))), std::string::npos);
+    EXPECT_EQ(names(tangentialLawNames()), (std::vector<std::string>{"none", "linear", "mindlin"}));
+    EXPECT_NE(error("tangential slip;").find("types are: " + listNames(names(tangentialLawNames()))), std::string::npos);
+    EXPECT_EQ(names(rollingLawNames()), (std::vector<std::string>{"none", "constantTorque", "viscous"}));
+    EXPECT_NE(error("rolling spin;").find("types are: " + listNames(names(rollingLawNames()))), std::string::npos);
+    EXPECT_EQ(ContactModel::read(Dictionary::parse("contactModel { normal hertz; rolling viscous; }", "d")).describe(),
+              "normal hertz, tangential mindlin, rolling viscous");
+}
