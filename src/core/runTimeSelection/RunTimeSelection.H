@@ -28,12 +28,9 @@ std::string listNames(const std::vector<std::string>& names);
 
 // Tables are told apart by their type; where one base has several tables of the same signature
 // (the preconditioners of each Krylov solver), Base is Tagged<Tag, Product> and the factories
-// build a Product.
+// build a Product. Only ever a template argument, so it needs no definition.
 template<class Tag, class Product>
-struct Tagged
-{
-    using type = Product;
-};
+struct Tagged;
 
 template<class Base>
 struct SelectionProduct
