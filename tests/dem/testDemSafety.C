@@ -3,6 +3,7 @@
 
 #include "DemTestCase.H"
 #include "error/NonFiniteState.H"
+#include "walls/PlaneWall.H"
 
 #include <gtest/gtest.h>
 
@@ -163,4 +164,42 @@ TEST(DemSafety, NonFiniteLoadNamesTheGrain)
         EXPECT_EQ(c.grains.id()[e.particles()[0]], 1) << e.what();
         EXPECT_TRUE(c.grains.position()[e.particles()[0]].allFinite());
     }
+}
+
+// Every wall type adds itself to the tables of both dimensions from its own file; a missing or
+// unknown type is answered with that table.
+TEST(DemSafety, WallTypesAreTheRegisteredTable)
+{
+    const std::vector<std::string> types{"box", "plane", "triSurfaceMesh"};
+    EXPECT_EQ(Wall<2>::Table::names(), types);
+    EXPECT_EQ(Wall<3>::Table::names(), types);
+    EXPECT_EQ(Wall<3>::typeNames(), types);
+    const Dictionary plane = Dictionary::parse("type plane; point (0 0 0); normal (0 0 1);", "constant/demProperties");
+    EXPECT_NE(dynamic_cast<PlaneWall<3>*>(Wall<3>::New("floor", plane, ".").get()), nullptr);
+    std::string m = sphdem::test::errorOf([] { Wall<2>::New("w", Dictionary::parse("type planes;", "d"), "."); });
+    EXPECT_NE(m.find("(did you mean 'plane'?). Valid wall types are: " + listNames(types)), std::string::npos) << m;
+    m = sphdem::test::errorOf([] { Wall<2>::New("w", Dictionary::parse("point (0 0);", "d"), "."); });
+    EXPECT_NE(m.find("expected one of " + listNames(types)), std::string::npos) << m;
+}
+
+// The contact laws stay compile-time composed; each law family's names are one table, which both
+// the selection and its error list are read from.
+TEST(DemSafety, ContactLawNamesAreTheirTables)
+{
+    const auto names = [](const auto& table) {
+        std::vector<std::string> n;
+        for (const auto& item : table) n.push_back(item.first);
+        return n;
+    };
+    const auto error = [](const std::string& entry) {
+        return sphdem::test::errorOf([&] { ContactModel::read(Dictionary::parse("contactModel { " + entry + " }", "d")); });
+    };
+    EXPECT_EQ(names(normalLawNames()), (std::vector<std::string>{"linear", "hertz"}));
+    EXPECT_NE(error("normal hooke;").find("types are: " + listNames(names(normalLawNames()))), std::string::npos);
+    EXPECT_EQ(names(tangentialLawNames()), (std::vector<std::string>{"none", "linear", "mindlin"}));
+    EXPECT_NE(error("tangential slip;").find("types are: " + listNames(names(tangentialLawNames()))), std::string::npos);
+    EXPECT_EQ(names(rollingLawNames()), (std::vector<std::string>{"none", "constantTorque", "viscous"}));
+    EXPECT_NE(error("rolling spin;").find("types are: " + listNames(names(rollingLawNames()))), std::string::npos);
+    EXPECT_EQ(ContactModel::read(Dictionary::parse("contactModel { normal hertz; rolling viscous; }", "d")).describe(),
+              "normal hertz, tangential mindlin, rolling viscous");
 }
