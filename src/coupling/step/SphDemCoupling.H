@@ -1,5 +1,6 @@
 #pragma once
-// One coupled SPH-DEM step (DESIGN.md §2), driven by isphDem between the water's steps:
+// One coupled SPH-DEM step (doc/coupling.md, "One coupled step"), driven by isphDem between the
+// water's steps:
 //   1. porosity eps and its rate d eps/dt at the water particles, from the grains (GrainPorosity)
 //   2. water velocity, porosity and pressure gradient at the grains -> their loads
 //      (GrainFluidExchange: pressure force, drag coefficient scaled by the wetted fraction)
