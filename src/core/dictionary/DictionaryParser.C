@@ -125,28 +125,71 @@ void DictionaryParser::parseBody(Dictionary& dict, Tokenizer& tok, bool topLevel
     }
 }
 
-void DictionaryParser::parseEntryValue(Dictionary& dict, Tokenizer& tok, const Token& keyword)
+namespace
+{
+// Keeps `open`, the brackets a value has opened, in step with punctuation token `t`: a value ends
+// only at a ';' outside every bracket, and a closing bracket must match the last one opened.
+void trackBrackets(std::vector<char>& open, const Token& t, const std::string& file, const std::string& keyword)
+{
+    const char c = t.punctuation;
+    if (c == '(' || c == '[' || c == '{') open.push_back(c);
+    else if (c == ')' || c == ']' || c == '}')
+    {
+        const char expected = c == ')' ? '(' : c == ']' ? '[' : '{';
+        if (open.empty() || open.back() != expected)
+            throw FatalError(file, t.line, std::string("unbalanced '") + c + "' in entry '" + keyword + "'");
+        open.pop_back();
+    }
+}
+}  // namespace
+
+void DictionaryParser::parseSubDictionary(Dictionary& dict, Tokenizer& tok, const Token& keyword)
+{
+    const Token open = tok.next();
+    // Parsed with `dict` as its parent so that $variables see the enclosing scopes.
+    Dictionary sub(keyword.text, tok.fileName(), &dict);
+    sub.setLocation(tok.fileName(), open.line);
+    parseBody(sub, tok, false);
+    Entry e(keyword.text, keyword.type == Token::Type::String, std::make_unique<Dictionary>(std::move(sub)));
+    e.file = tok.fileName();
+    e.line = keyword.line;
+    e.begin = keyword.begin;
+    e.end = tok.position();
+    addEntry(dict, std::move(e));
+}
+
+void DictionaryParser::addValueEntry(Dictionary& dict, const Token& keyword, const std::string& file, const ValueSpan& span,
+                                     TokenList value, const Dictionary* copyOf)
 {
     const bool isPattern = keyword.type == Token::Type::String;
-    if (tok.peek().isPunctuation('{'))
+    if (copyOf)
     {
-        const Token open = tok.next();
-        // Parsed with `dict` as its parent so that $variables see the enclosing scopes.
-        Dictionary sub(keyword.text, tok.fileName(), &dict);
-        sub.setLocation(tok.fileName(), open.line);
-        parseBody(sub, tok, false);
-        Entry e(keyword.text, isPattern, std::make_unique<Dictionary>(std::move(sub)));
-        e.file = tok.fileName();
-        e.line = keyword.line;
-        e.begin = keyword.begin;
-        e.end = tok.position();
-        addEntry(dict, std::move(e));
+        // "key $dict;" makes a copy of that dictionary.
+        Entry copy(keyword.text, isPattern, std::make_unique<Dictionary>(*copyOf));
+        copy.file = file;
+        copy.line = keyword.line;
+        copy.begin = keyword.begin;
+        copy.end = span.end;
+        addEntry(dict, std::move(copy));
         return;
     }
+    Entry e(keyword.text, isPattern, std::move(value));
+    e.file = file;
+    e.line = keyword.line;
+    e.begin = keyword.begin;
+    e.end = span.end;
+    e.valueBegin = span.valueBegin;
+    e.valueEnd = span.valueEnd;
+    addEntry(dict, std::move(e));
+}
+
+void DictionaryParser::parseEntryValue(Dictionary& dict, Tokenizer& tok, const Token& keyword)
+{
+    if (tok.peek().isPunctuation('{')) return parseSubDictionary(dict, tok, keyword);
 
     TokenList value;
     std::vector<char> open;  // bracket stack: the value ends at ';' outside every bracket
-    std::size_t valueBegin = 0, valueEnd = 0;
+    ValueSpan span;
     bool soleVariable = false;
     const Dictionary* variableDict = nullptr;
     int count = 0;
@@ -159,45 +202,19 @@ void DictionaryParser::parseEntryValue(Dictionary& dict, Tokenizer& tok, const T
                                  + (open.empty() ? "" : std::string(" (unclosed '") + open.back() + "')"));
         if (open.empty() && t.isPunctuation(';'))
         {
-            Entry e(keyword.text, isPattern, TokenList{});
-            e.file = tok.fileName();
-            e.line = keyword.line;
-            e.begin = keyword.begin;
-            e.end = t.end;
-            e.valueBegin = valueBegin;
-            e.valueEnd = valueEnd;
-            if (soleVariable && count == 1 && variableDict)
-            {
-                // "key $dict;" makes a copy of that dictionary.
-                Entry copy(keyword.text, isPattern, std::make_unique<Dictionary>(*variableDict));
-                copy.file = e.file;
-                copy.line = e.line;
-                copy.begin = e.begin;
-                copy.end = e.end;
-                addEntry(dict, std::move(copy));
-                return;
-            }
-            e.tokens() = std::move(value);
-            addEntry(dict, std::move(e));
+            span.end = t.end;
+            addValueEntry(dict, keyword, tok.fileName(), span, std::move(value),
+                          soleVariable && count == 1 ? variableDict : nullptr);
             return;
         }
         if (open.empty() && t.isPunctuation('}'))
             throw FatalError(tok.fileName(), t.line, "expected ';' to end entry '" + keyword.text + "', found '}'");
-        if (count == 0) valueBegin = t.begin;
-        valueEnd = t.end;
+        if (count == 0) span.valueBegin = t.begin;
+        span.valueEnd = t.end;
         ++count;
         if (t.type == Token::Type::Punctuation)
         {
-            const char c = t.punctuation;
-            if (c == '(' || c == '[' || c == '{') open.push_back(c);
-            else if (c == ')' || c == ']' || c == '}')
-            {
-                const char expected = c == ')' ? '(' : c == ']' ? '[' : '{';
-                if (open.empty() || open.back() != expected)
-                    throw FatalError(tok.fileName(), t.line,
-                                     std::string("unbalanced '") + c + "' in entry '" + keyword.text + "'");
-                open.pop_back();
-            }
+            trackBrackets(open, t, tok.fileName(), keyword.text);
             value.push_back(std::move(t));
         }
         else if (t.type == Token::Type::Variable)

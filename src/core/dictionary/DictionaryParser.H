@@ -33,6 +33,17 @@ private:
     void includeFile(Dictionary& dict, const std::filesystem::path& file, bool optional, const Token& at,
                      const std::string& from);
     void parseEntryValue(Dictionary& dict, Tokenizer& tok, const Token& keyword);
+    // "keyword { ... }": the sub-dictionary up to its '}' (the next token is its '{').
+    void parseSubDictionary(Dictionary& dict, Tokenizer& tok, const Token& keyword);
+    // Where a primitive entry lies in its file: its value's first and past-last characters, and
+    // past its ';'.
+    struct ValueSpan
+    {
+        std::size_t valueBegin = 0, valueEnd = 0, end = 0;
+    };
+    // Adds the entry read off `value`; or, for "key $dict;", a copy of that dictionary (`copyOf`).
+    void addValueEntry(Dictionary& dict, const Token& keyword, const std::string& file, const ValueSpan& span,
+                       TokenList value, const Dictionary* copyOf);
     // Appends a variable's expansion to `out`; returns the dictionary if it names one.
     const Dictionary* expandVariable(const Dictionary& dict, const Token& var, const std::string& file,
                                      TokenList& out, bool patterns = false) const;
