@@ -17,6 +17,123 @@ namespace
 // time repeats the uninterrupted one on any machine.
 constexpr long blockRows = 1024;
 
+// Sweeps over the rows that sum up to three dot products: sums[k] = the sum over the rows of
+// what `row(i, s)` adds to s[k], blockwise (see blockRows), threaded if `threads`.
+class BlockSweep
+{
+public:
+    BlockSweep(long n, std::vector<double>& partial, bool threads)
+        : n_(n), blocks_((n + blockRows - 1) / blockRows), partial_(partial), threads_(threads)
+    {
+        partial_.resize(std::size_t(3 * blocks_));
+    }
+
+    template<class Row>
+    std::array<double, 3> operator()(int nSums, Row&& row) const
+    {
+        std::array<double, 3> sums{0, 0, 0};
+        const bool threads = threads_;
+#pragma omp parallel for schedule(static) if (threads)
+        for (long block = 0; block < blocks_; ++block)
+        {
+            std::array<double, 3> s{0, 0, 0};
+            for (long i = block * blockRows; i < std::min(n_, (block + 1) * blockRows); ++i) row(i, s);
+            for (int k = 0; k < nSums; ++k) partial_[std::size_t(3 * block + k)] = s[std::size_t(k)];
+        }
+        for (long block = 0; block < blocks_; ++block)
+            for (int k = 0; k < nSums; ++k) sums[std::size_t(k)] += partial_[std::size_t(3 * block + k)];
+        return sums;
+    }
+
+    long rows() const { return n_; }
+    bool threaded() const { return threads_; }
+
+private:
+    long n_, blocks_;
+    std::vector<double>& partial_;  // per block of rows: its share of each dot product
+    bool threads_;
+};
+
+// The vectors of the iteration: the solver's workspace, x and b.
+struct CgVectors
+{
+    double *r, *z, *p, *q, *invD, *x;
+    const double* b;
+};
+
+// r = b - A x, z = D^-1 r, p = z (D the diagonal); returns b.b, r.r, r.z.
+std::array<double, 3> startResiduals(const BlockSweep& sweep, const SparseMatrix& M, const CgVectors& v)
+{
+    return sweep(3, [&](long i, std::array<double, 3>& s) {
+        double diagonal = 0;
+        for (SparseMatrix::InnerIterator it(M, i); it; ++it)
+            if (it.index() == i) diagonal += it.value();
+        v.invD[i] = diagonal != 0 ? 1 / diagonal : 1;  // as Eigen's DiagonalPreconditioner
+        v.r[i] = v.b[i] - rowTimes(M, i, v.x);
+        v.z[i] = v.invD[i] * v.r[i];
+        v.p[i] = v.z[i];
+        s[0] += v.b[i] * v.b[i], s[1] += v.r[i] * v.r[i], s[2] += v.r[i] * v.z[i];
+    });
+}
+
+// GAMG: z = M^-1 r, p = z if `first`; returns r.z.
+double multigridPrecondition(AggregationAmg& amg, const BlockSweep& sweep, const CgVectors& v, bool first)
+{
+    amg.apply(v.r, v.z);
+    return sweep(1, [&](long i, std::array<double, 3>& s) {
+        if (first) v.p[i] = v.z[i];
+        s[0] += v.r[i] * v.z[i];
+    })[0];
+}
+
+// The iterations from the started r, z, p and r.z (`rz`) until r.r (`rr`, kept up to date) falls
+// below stop2, with the diagonal preconditioner or `amg`. Counted as Eigen's ConjugateGradient
+// counts them: the iteration that converges is not.
+long iterate(const SparseMatrix& M, const BlockSweep& sweep, const CgVectors& v, AggregationAmg* amg, long maxIter,
+             double stop2, double& rr, double rz)
+{
+    const long n = sweep.rows();
+    const bool threads = sweep.threaded();
+    long iterations = 0;
+    while (rr >= stop2 && iterations < maxIter && rz != 0)
+    {
+        const double pq = sweep(1, [&](long i, std::array<double, 3>& s) {
+            v.q[i] = rowTimes(M, i, v.p);
+            s[0] += v.p[i] * v.q[i];
+        })[0];
+        const double alpha = rz / pq;
+        const bool diagonal = !amg;  // (GAMG's z and r.z come after this sweep)
+        const auto updated = sweep(2, [&](long i, std::array<double, 3>& s) {
+            v.x[i] += alpha * v.p[i];
+            v.r[i] -= alpha * v.q[i];
+            if (diagonal)
+            {
+                v.z[i] = v.invD[i] * v.r[i];
+                s[0] += v.r[i] * v.z[i];
+            }
+            s[1] += v.r[i] * v.r[i];
+        });
+        rr = updated[1];
+        if (rr < stop2) break;
+        ++iterations;
+        const double rzNew = amg ? multigridPrecondition(*amg, sweep, v, false) : updated[0];
+        const double beta = rzNew / rz;
+        rz = rzNew;
+#pragma omp parallel for schedule(static) if (threads)
+        for (long i = 0; i < n; ++i) v.p[i] = v.z[i] + beta * v.p[i];
+    }
+    return iterations;
+}
+
+// |b - A x|^2, the true residual (the recursion drifts from it in round-off).
+double squaredResidual(const BlockSweep& sweep, const SparseMatrix& M, const CgVectors& v)
+{
+    return sweep(1, [&](long i, std::array<double, 3>& s) {
+        const double e = v.b[i] - rowTimes(M, i, v.x);
+        s[0] += e * e;
+    })[0];
+}
+
 }  // namespace
 
 PcgSolver::PcgSolver(const Dictionary& dict, Preconditioner preconditioner)
@@ -36,45 +153,11 @@ SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, Vect
     if (!A.isCompressed()) copy = A, copy.makeCompressed(), compressed = &copy;
     const SparseMatrix& M = *compressed;
     for (auto* v : {&r_, &z_, &p_, &q_, &inverseDiagonal_}) v->resize(std::size_t(n));
-    double *r = r_.data(), *z = z_.data(), *p = p_.data(), *q = q_.data(), *invD = inverseDiagonal_.data(), *xv = x.data();
-    const double* bv = b.data();
-    const long blocks = (n + blockRows - 1) / blockRows;
-    partial_.resize(std::size_t(3 * blocks));
+    const CgVectors v{r_.data(), z_.data(), p_.data(), q_.data(), inverseDiagonal_.data(), x.data(), b.data()};
     // Three parallel loops per iteration: with sleeping threads they pay from about this size.
-    const bool threads = worthThreading(std::size_t(n));
-    // sums[k] = the sum over the rows of what `row(i, s)` adds to s[k], blockwise (see blockRows).
-    const auto sweep = [&](int nSums, auto&& row) {
-        std::array<double, 3> sums{0, 0, 0};
-#pragma omp parallel for schedule(static) if (threads)
-        for (long block = 0; block < blocks; ++block)
-        {
-            std::array<double, 3> s{0, 0, 0};
-            for (long i = block * blockRows; i < std::min(n, (block + 1) * blockRows); ++i) row(i, s);
-            for (int k = 0; k < nSums; ++k) partial_[std::size_t(3 * block + k)] = s[std::size_t(k)];
-        }
-        for (long block = 0; block < blocks; ++block)
-            for (int k = 0; k < nSums; ++k) sums[std::size_t(k)] += partial_[std::size_t(3 * block + k)];
-        return sums;
-    };
+    const BlockSweep sweep(n, partial_, worthThreading(std::size_t(n)));
 
-    // GAMG: z = M^-1 r, p = z if `first`; returns r.z.
-    const auto precondition = [&](bool first) {
-        amg_->apply(r, z);
-        return sweep(1, [&](long i, std::array<double, 3>& s) {
-            if (first) p[i] = z[i];
-            s[0] += r[i] * z[i];
-        })[0];
-    };
-    const auto start = sweep(3, [&](long i, std::array<double, 3>& s) {
-        double diagonal = 0;
-        for (SparseMatrix::InnerIterator it(M, i); it; ++it)
-            if (it.index() == i) diagonal += it.value();
-        invD[i] = diagonal != 0 ? 1 / diagonal : 1;  // as Eigen's DiagonalPreconditioner
-        r[i] = bv[i] - rowTimes(M, i, xv);
-        z[i] = invD[i] * r[i];
-        p[i] = z[i];
-        s[0] += bv[i] * bv[i], s[1] += r[i] * r[i], s[2] += r[i] * z[i];
-    });
+    const auto start = startResiduals(sweep, M, v);
     const double bb = start[0];
     double rr = start[1], rz = start[2];
     const double bNorm = std::sqrt(bb);
@@ -84,43 +167,11 @@ SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, Vect
     if (amg_ && rr >= stop2)  // (a guess that has converged needs no hierarchy)
     {
         amg_->build(*compressed);
-        rz = precondition(true);
+        rz = multigridPrecondition(*amg_, sweep, v, true);
     }
-    // Counted as Eigen's ConjugateGradient counts them: the iteration that converges is not.
-    long iterations = 0;
-    while (rr >= stop2 && iterations < maxIter_ && rz != 0)
-    {
-        const double pq = sweep(1, [&](long i, std::array<double, 3>& s) {
-            q[i] = rowTimes(M, i, p);
-            s[0] += p[i] * q[i];
-        })[0];
-        const double alpha = rz / pq;
-        const bool diagonal = !amg_;  // (GAMG's z and r.z come after this sweep)
-        const auto updated = sweep(2, [&](long i, std::array<double, 3>& s) {
-            xv[i] += alpha * p[i];
-            r[i] -= alpha * q[i];
-            if (diagonal)
-            {
-                z[i] = invD[i] * r[i];
-                s[0] += r[i] * z[i];
-            }
-            s[1] += r[i] * r[i];
-        });
-        rr = updated[1];
-        if (rr < stop2) break;
-        ++iterations;
-        const double rzNew = amg_ ? precondition(false) : updated[0];
-        const double beta = rzNew / rz;
-        rz = rzNew;
-#pragma omp parallel for schedule(static) if (threads)
-        for (long i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
-    }
-    // The true residual (the recursion drifts from it in round-off), as the other solvers report.
-    const double trueRr = sweep(1, [&](long i, std::array<double, 3>& s) {
-        const double e = bv[i] - rowTimes(M, i, xv);
-        s[0] += e * e;
-    })[0];
-    perf.iterations = iterations;
+    perf.iterations = iterate(M, sweep, v, amg_.get(), maxIter_, stop2, rr, rz);
+    // The true residual, as the other solvers report.
+    const double trueRr = squaredResidual(sweep, M, v);
     perf.finalResidual = bNorm > 0 ? std::sqrt(trueRr) / bNorm : std::sqrt(trueRr);
     perf.converged = rr < stop2 && x.allFinite();  // the recursion's test, as Eigen's CG
     return perf;
