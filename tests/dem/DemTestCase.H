@@ -20,7 +20,7 @@ struct DemTestCase
     PhaseTimers timers;
     std::unique_ptr<DemSolver<Dim>> solver;
 
-    // Adds a glass grain (2500 kg/m^3; a sphere's mass and volume also in 2D).
+    // Adds a glass grain (2500 kg/m^3; a sphere's mass also in 2D).
     std::size_t add(const Vector<Dim>& x, double d, const Vector<Dim>& u = Vector<Dim>::Zero(), double rho = 2500)
     {
         if (grains.size() == 0)
@@ -28,13 +28,11 @@ struct DemTestCase
             grains.template addField<Vector<Dim>>("U");
             grains.template addField<scalar>("d");
             grains.template addField<scalar>("mass");
-            grains.template addField<scalar>("volume");
         }
         const std::size_t i = grains.append(1);
         grains.position()[i] = x;
         grains.template field<Vector<Dim>>("U")[i] = u;
         grains.template field<scalar>("d")[i] = d;
-        grains.template field<scalar>("volume")[i] = M_PI / 6 * d * d * d;
         grains.template field<scalar>("mass")[i] = rho * M_PI / 6 * d * d * d;
         return i;
     }

@@ -1,4 +1,5 @@
 #include "ParticleGenerator.H"
+#include "GrainVolume.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
@@ -91,7 +92,6 @@ ParticleSet<Dim>& ParticleGenerator<Dim>::setFor(const std::string& name, Partic
     {
         s.template addField<scalar>("d");
         s.template addField<scalar>("mass");
-        s.template addField<scalar>("volume");
     }
     else
     {
@@ -286,13 +286,11 @@ void ParticleGenerator<Dim>::makeGrains(const Dictionary& region, const Shape<Di
     for (std::size_t i = 0; i < grains.position.size(); ++i)
     {
         const double d = grains.diameter[i];
-        // Grains are spheres also in 2D (slab spheres one diameter thick): mass and volume of the sphere.
-        const double volume = M_PI / 6 * d * d * d;
         set.position()[first + i] = grains.position[i];
         set.template field<scalar>("d")[first + i] = d;
-        set.template field<scalar>("volume")[first + i] = volume;
-        set.template field<scalar>("mass")[first + i] = rho * volume;
-        solid += Dim == 2 ? M_PI / 4 * d * d : volume;
+        // Grains are spheres also in 2D (slab spheres one diameter thick): the sphere's mass.
+        set.template field<scalar>("mass")[first + i] = rho * sphereVolume(d);
+        solid += solidVolume<Dim>(d);
     }
     // Stones held in place (a rubble mound): the DEM keeps them still, the water still sees them.
     const bool fixed = region.getOrDefault<bool>("fixed", false);
@@ -305,7 +303,7 @@ void ParticleGenerator<Dim>::makeGrains(const Dictionary& region, const Shape<Di
     const BoundBox<Dim> b = shape.bounds();
     std::ostringstream os;
     os << (packing == GrainPacking::hexagonal ? "hexagonal" : "random") << " pack, mean d " << meanD << ", solid "
-       << (Dim == 2 ? "area " : "volume ") << solid << (fixed ? ", fixed" : "");
+       << (Dim == 2 ? "volume per unit depth " : "volume ") << solid << (fixed ? ", fixed" : "");
     s.detail = os.str();
     (void)b;
 }

@@ -9,7 +9,9 @@ namespace sphdem
 
 inline double sphereVolume(double d) { return M_PI / 6 * d * d * d; }
 
-// Solid volume a grain puts into the water's space: the sphere in 3D, pi d^2/6 per unit depth in 2D.
+// Solid volume a grain puts into the water's space: the sphere in 3D; in 2D the slab sphere's
+// per unit depth, pi d^2/6 = (2/3) pi R^2 (not the disc's pi d^2/4: a disc bed would leave a
+// porosity of about 0.1).
 template<int Dim>
 double solidVolume(double d)
 {
