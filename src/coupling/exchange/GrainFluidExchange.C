@@ -1,6 +1,7 @@
 #include "GrainFluidExchange.H"
 
 #include "GrainVolume.H"
+#include "particleSet/ParticleVolume.H"
 #include "kernels/Kernels.H"
 #include "solver/GrainPairs.H"
 
@@ -46,6 +47,86 @@ double GrainFluidExchange<Dim>::wallFill(const Kernel& kernel, const Vector<Dim>
 }
 
 template<int Dim>
+void GrainFluidExchange<Dim>::findWaterNeighbours(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains,
+                                                  const PairList* waterPairs)
+{
+    // Grains query the water within h_c. The cells span the water; grains beyond it find no
+    // neighbours (the list clamps queries, and the distance test keeps the pairs exact).
+    const auto& xw = water.position();
+    if (waterPairs)
+        transposePairs(*waterPairs, water.size(), grains.size(), pairs_);
+    else
+    {
+        cells_.build(xw, couplingLength_, enclosingDomain(xw, couplingLength_));
+        buildPairList(grains.position(), xw, cells_, couplingLength_, false, pairs_);
+    }
+    weights_.assign(pairs_.nPairs(), 0.0);
+}
+
+template<int Dim>
+void GrainFluidExchange<Dim>::prepareWater(const ParticleSet<Dim>& water, const std::vector<scalar>* eps)
+{
+    // Once per water particle, not once per pair: its mixture volume and a separable drag's factors.
+    const auto& m = water.template field<scalar>("mass");
+    const std::size_t nf = water.size();
+    volume_.resize(nf);
+    for (std::size_t a = 0; a < nf; ++a) volume_[a] = particleVolume(m[a], eps ? (*eps)[a] : 1.0, rho_);
+    factors_.resize(drag_.separable() ? nf : 0);
+    for (std::size_t a = 0; a < factors_.size(); ++a) factors_[a] = drag_.factors(eps ? (*eps)[a] : 1.0);
+}
+
+template<int Dim>
+template<class Kernel>
+typename GrainFluidExchange<Dim>::WaterAverage GrainFluidExchange<Dim>::averageWater(
+    const Kernel& kernel, std::size_t i, const Vector<Dim>& xi, const std::vector<Vector<Dim>>& xw,
+    const std::vector<Vector<Dim>>& u, const std::vector<scalar>* eps)
+{
+    WaterAverage avg;
+    const bool separable = !factors_.empty();
+    for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+    {
+        const std::size_t a = pairs_.neighbours[q];
+        const double w = volume_[a] * kernel.W((xi - xw[a]).norm());
+        weights_[q] = w;
+        avg.S += w;
+        avg.velocity += w * u[a];
+        avg.porosity += w * (eps ? (*eps)[a] : 1.0);
+        if (separable) avg.closure.linear += w * factors_[a].linear, avg.closure.quadratic += w * factors_[a].quadratic;
+    }
+    if (avg.S <= 0) return avg;
+    const double S = avg.S;
+    avg.velocity /= S, avg.porosity /= S, avg.closure.linear /= S, avg.closure.quadratic /= S;
+    for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q) weights_[q] /= S;
+    return avg;
+}
+
+template<int Dim>
+Vector<Dim> GrainFluidExchange<Dim>::pressureGradient(std::size_t i, const Vector<Dim>& xi, const std::vector<Vector<Dim>>& xw,
+                                                      const std::vector<scalar>& p) const
+{
+    // A weighted linear least-squares fit p ~ p0 + G.(x_a - x_i): exact for a linear field
+    // whatever part of the kernel the water fills (at the surface the grain lies outside the
+    // water, where an SPH difference from an interpolated p0 is not).
+    Eigen::Matrix<double, Dim + 1, Dim + 1> normal = Eigen::Matrix<double, Dim + 1, Dim + 1>::Zero();
+    Eigen::Matrix<double, Dim + 1, 1> rhs = Eigen::Matrix<double, Dim + 1, 1>::Zero();
+    for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
+    {
+        const std::size_t a = pairs_.neighbours[q];
+        Eigen::Matrix<double, Dim + 1, 1> basis;
+        basis << 1.0, xw[a] - xi;
+        normal += weights_[q] * basis * basis.transpose();
+        rhs += weights_[q] * p[a] * basis;
+    }
+    // The spread of the water about its centroid in the kernel: nearly one-dimensional (a grain
+    // beside a thin jet of water) gives no reliable gradient, and no pressure force.
+    const Tensor<Dim> spread = normal.template bottomRightCorner<Dim, Dim>() - normal.template bottomLeftCorner<Dim, 1>() * normal.template topRightCorner<1, Dim>();
+    Eigen::SelfAdjointEigenSolver<Tensor<Dim>> shape;
+    shape.computeDirect(spread, Eigen::EigenvaluesOnly);  // closed form for 2x2 and 3x3: no iterations
+    const bool wellShaped = shape.eigenvalues()(0) > 0.1 * shape.eigenvalues()(Dim - 1);
+    return wellShaped ? Vector<Dim>(normal.ldlt().solve(rhs).template tail<Dim>()) : Vector<Dim>::Zero();
+}
+
+template<int Dim>
 void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, GrainLoads<Dim>& loads,
                                          const PairList* waterPairs)
 {
@@ -58,84 +139,36 @@ void GrainFluidExchange<Dim>::interpolate(const ParticleSet<Dim>& water, const P
     porosity_.assign(ng, 1.0);
     if (ng == 0 || nf == 0) return;
 
-    // Grains query the water within h_c. The cells span the water; grains beyond it find no
-    // neighbours (the list clamps queries, and the distance test keeps the pairs exact).
-    const auto& xw = water.position();
-    if (waterPairs)
-        transposePairs(*waterPairs, nf, ng, pairs_);
-    else
-    {
-        cells_.build(xw, couplingLength_, enclosingDomain(xw, couplingLength_));
-        buildPairList(grains.position(), xw, cells_, couplingLength_, false, pairs_);
-    }
-    weights_.assign(pairs_.nPairs(), 0.0);
-
+    findWaterNeighbours(water, grains, waterPairs);
     const WendlandC2<Dim> kernel(couplingLength_ / WendlandC2<Dim>::supportRatio);
-    const auto& m = water.template field<scalar>("mass");
+    const auto& xw = water.position();
     const auto& u = water.template field<Vector<Dim>>("U");
     const auto& p = water.template field<scalar>("p");
-    const bool porous = water.hasField("porosity");
-    const auto* eps = porous ? &water.template field<scalar>("porosity") : nullptr;
+    const auto* eps = water.hasField("porosity") ? &water.template field<scalar>("porosity") : nullptr;
     const auto& d = grains.template field<scalar>("d");
     const auto& v = grains.template field<Vector<Dim>>("U");
-    volume_.resize(nf);  // the water's mixture volumes, once per particle
-    for (std::size_t a = 0; a < nf; ++a) volume_[a] = m[a] / ((eps ? (*eps)[a] : 1.0) * rho_);
+    prepareWater(water, eps);
     const bool separable = drag_.separable();
-    factors_.resize(separable ? nf : 0);
-    for (std::size_t a = 0; a < factors_.size(); ++a) factors_[a] = drag_.factors(eps ? (*eps)[a] : 1.0);
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(ng); ++li)
     {
         const std::size_t i = std::size_t(li);
         const Vector<Dim>& xi = grains.position()[i];
-        double S = 0, porosity = 0;
-        Vector<Dim> velocity = Vector<Dim>::Zero();
-        ClosureFactors closure;
-        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
-        {
-            const std::size_t a = pairs_.neighbours[q];
-            const double w = volume_[a] * kernel.W((xi - xw[a]).norm());
-            weights_[q] = w;
-            S += w;
-            velocity += w * u[a];
-            porosity += w * (eps ? (*eps)[a] : 1.0);
-            if (separable) closure.linear += w * factors_[a].linear, closure.quadratic += w * factors_[a].quadratic;
-        }
-        if (S <= 0) continue;  // out of the water: no fluid force
-        velocity /= S, porosity /= S, closure.linear /= S, closure.quadratic /= S;
-        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q) weights_[q] /= S;
+        const WaterAverage at = averageWater(kernel, i, xi, xw, u, eps);
+        if (at.S <= 0) continue;  // out of the water: no fluid force
         if (Dim == 2) thickness_[i] = d[i];
-        // The pressure gradient by a weighted linear least-squares fit p ~ p0 + G.(x_a - x_i):
-        // exact for a linear field whatever part of the kernel the water fills (at the surface the
-        // grain lies outside the water, where an SPH difference from an interpolated p0 is not).
-        Eigen::Matrix<double, Dim + 1, Dim + 1> normal = Eigen::Matrix<double, Dim + 1, Dim + 1>::Zero();
-        Eigen::Matrix<double, Dim + 1, 1> rhs = Eigen::Matrix<double, Dim + 1, 1>::Zero();
-        for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
-        {
-            const std::size_t a = pairs_.neighbours[q];
-            Eigen::Matrix<double, Dim + 1, 1> basis;
-            basis << 1.0, xw[a] - xi;
-            normal += weights_[q] * basis * basis.transpose();
-            rhs += weights_[q] * p[a] * basis;
-        }
-        // The spread of the water about its centroid in the kernel: nearly one-dimensional (a grain
-        // beside a thin jet of water) gives no reliable gradient, and no pressure force.
-        const Tensor<Dim> spread = normal.template bottomRightCorner<Dim, Dim>() - normal.template bottomLeftCorner<Dim, 1>() * normal.template topRightCorner<1, Dim>();
-        Eigen::SelfAdjointEigenSolver<Tensor<Dim>> shape;
-        shape.computeDirect(spread, Eigen::EigenvaluesOnly);  // closed form for 2x2 and 3x3: no iterations
-        const bool wellShaped = shape.eigenvalues()(0) > 0.1 * shape.eigenvalues()(Dim - 1);
-        const Vector<Dim> gradP = wellShaped ? Vector<Dim>(normal.ldlt().solve(rhs).template tail<Dim>()) : Vector<Dim>::Zero();
+        const Vector<Dim> gradP = pressureGradient(i, xi, xw, p);
         // The water's share of the kernel's part that is not wall (a grain on the floor: all of it).
         const double walled = wallFill(kernel, xi);
-        const double theta = std::min(1.0, S / std::max(1 - walled, S)), Vs = sphereVolume(d[i]), slip = (velocity - v[i]).norm();
+        const double theta = std::min(1.0, at.S / std::max(1 - walled, at.S)), Vs = sphereVolume(d[i]), slip = (at.velocity - v[i]).norm();
         wetted_[i] = theta;
-        porosity_[i] = porosity;
+        porosity_[i] = at.porosity;
         if (forces_.pressureGradient) loads.force[i] -= theta * Vs * gradP;
         if (forces_.buoyancy) loads.force[i] -= theta * rho_ * Vs * forces_.gravity;
         loads.force[i] -= theta * Vs * forces_.meanPressureGradient;  // a periodic flow's drive, not in p
-        loads.fluidVelocity[i] = velocity;
-        loads.dragCoefficient[i] = theta * (separable ? DragModel::separableCoefficient(closure, rho_, d[i], slip)
-                                                      : drag_.coefficient({porosity, d[i], slip}));
+        loads.fluidVelocity[i] = at.velocity;
+        loads.dragCoefficient[i] = theta * (separable ? DragModel::separableCoefficient(at.closure, rho_, d[i], slip)
+                                                      : drag_.coefficient({at.porosity, d[i], slip}));
     }
 }
 

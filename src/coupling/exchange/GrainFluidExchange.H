@@ -69,6 +69,25 @@ public:
     const std::vector<double>& porosityAtGrains() const { return porosity_; }
 
 private:
+    // The water about one grain: S_i and the Shepard averages (see above).
+    struct WaterAverage
+    {
+        double S = 0, porosity = 0;
+        Vector<Dim> velocity = Vector<Dim>::Zero();
+        ClosureFactors closure;  // a separable drag's factors
+    };
+
+    // pairs_: each grain's water within h_c (read off `waterPairs` if given); weights_ sized to them.
+    void findWaterNeighbours(const ParticleSet<Dim>& water, const ParticleSet<Dim>& grains, const PairList* waterPairs);
+    // volume_ and factors_ of the water (porosity `eps`, none: clear).
+    void prepareWater(const ParticleSet<Dim>& water, const std::vector<scalar>* eps);
+    // Grain i's weights V_a W_ia / S_i into weights_, and the water's averages there (S = 0: none).
+    template<class Kernel>
+    WaterAverage averageWater(const Kernel& kernel, std::size_t i, const Vector<Dim>& xi, const std::vector<Vector<Dim>>& xw,
+                              const std::vector<Vector<Dim>>& u, const std::vector<scalar>* eps);
+    // grad p at grain i from its weights, or zero where the water about it is nearly one-dimensional.
+    Vector<Dim> pressureGradient(std::size_t i, const Vector<Dim>& xi, const std::vector<Vector<Dim>>& xw,
+                                 const std::vector<scalar>& p) const;
     // sum_w V_w W(x - x_w) over the walls within h_c.
     template<class Kernel> double wallFill(const Kernel& kernel, const Vector<Dim>& x) const;
 

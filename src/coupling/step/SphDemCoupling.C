@@ -62,7 +62,7 @@ std::size_t SphDemCoupling<Dim>::fillPores(ParticleSet<Dim>& water, const Partic
     std::size_t inside = 0, atFloor = 0;
     for (std::size_t a = 0; a < water.size(); ++a)
     {
-        m[a] *= eps[a];
+        m[a] *= eps[a];  // the pore water of its lattice mass rho0 V0 (poreWaterMass, rounded as eps (rho0 V0))
         if (eps[a] < 1) ++inside;
         if (eps[a] <= settings_.minPorosity) ++atFloor;
     }

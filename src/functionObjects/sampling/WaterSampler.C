@@ -1,6 +1,7 @@
 #include "WaterSampler.H"
 
 #include "kernels/Kernels.H"
+#include "particleSet/ParticleVolume.H"
 
 #include <algorithm>
 
@@ -17,7 +18,7 @@ WaterSampler<Dim>::WaterSampler(const ParticleSet<Dim>& water, double smoothingL
     all_ = water.position();
     volume_.resize(water.size());
     for (std::size_t a = 0; a < water.size(); ++a)
-        volume_[a] = m[a] / ((porous ? water.template field<scalar>("porosity")[a] : 1.0) * rho);
+        volume_[a] = particleVolume(m[a], porous ? water.template field<scalar>("porosity")[a] : 1.0, rho);
     for (const ParticleSet<Dim>* w : walls)
     {
         all_.insert(all_.end(), w->position().begin(), w->position().end());
