@@ -23,11 +23,15 @@ namespace sphdem
 
 namespace fs = std::filesystem;
 
+namespace
+{
+
+// The particles as points, each also a vertex cell, so that ParaView renders them (Points,
+// Point Gaussian, Glyphs).
 template<int Dim>
-void writeVTP(const ParticleSet<Dim>& set, const fs::path& file, const std::vector<std::string>& fields)
+void addParticlePoints(const ParticleSet<Dim>& set, vtkPolyData& poly)
 {
     const std::size_t n = set.size();
-    vtkNew<vtkPolyData> poly;
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     points->SetNumberOfPoints(vtkIdType(n));
@@ -38,8 +42,7 @@ void writeVTP(const ParticleSet<Dim>& set, const fs::path& file, const std::vect
         for (int k = 0; k < Dim; ++k) p[k] = x[i][k];
         points->SetPoint(vtkIdType(i), p);
     }
-    poly->SetPoints(points);
-    // One vertex cell per particle, so that ParaView renders them (Points, Point Gaussian, Glyphs).
+    poly.SetPoints(points);
     vtkNew<vtkCellArray> vertices;
     vertices->AllocateExact(vtkIdType(n), vtkIdType(n));
     for (std::size_t i = 0; i < n; ++i)
@@ -47,48 +50,52 @@ void writeVTP(const ParticleSet<Dim>& set, const fs::path& file, const std::vect
         const vtkIdType id = vtkIdType(i);
         vertices->InsertNextCell(1, &id);
     }
-    poly->SetVerts(vertices);
+    poly.SetVerts(vertices);
+}
 
-    for (const std::string& name : set.fieldNames())
+// Field `name` as a point array: labels as 64-bit integers, scalars as doubles, vectors as three
+// components (z = 0 in 2D).
+template<int Dim>
+void addFieldArray(const ParticleSet<Dim>& set, const std::string& name, vtkPolyData& poly)
+{
+    const std::size_t n = set.size();
+    const FieldType type = set.fieldBase(name).type();
+    if (type == FieldType::label)
     {
-        if (name == "position") continue;
-        if (!fields.empty() && std::find(fields.begin(), fields.end(), name) == fields.end()) continue;
-        const ParticleFieldBase& f = set.fieldBase(name);
-        if (f.type() == FieldType::label)
+        vtkNew<vtkTypeInt64Array> a;
+        a->SetName(name.c_str());
+        a->SetNumberOfValues(vtkIdType(n));
+        const auto& d = set.template field<label>(name);
+        for (std::size_t i = 0; i < n; ++i) a->SetValue(vtkIdType(i), d[i]);
+        poly.GetPointData()->AddArray(a);
+        return;
+    }
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    if (type == FieldType::scalar)
+    {
+        a->SetNumberOfValues(vtkIdType(n));
+        const auto& d = set.template field<scalar>(name);
+        for (std::size_t i = 0; i < n; ++i) a->SetValue(vtkIdType(i), d[i]);
+    }
+    else
+    {
+        a->SetNumberOfComponents(3);
+        a->SetNumberOfTuples(vtkIdType(n));
+        const auto& d = set.template field<Vector<Dim>>(name);
+        for (std::size_t i = 0; i < n; ++i)
         {
-            vtkNew<vtkTypeInt64Array> a;
-            a->SetName(name.c_str());
-            a->SetNumberOfValues(vtkIdType(n));
-            const auto& d = set.template field<label>(name);
-            for (std::size_t i = 0; i < n; ++i) a->SetValue(vtkIdType(i), d[i]);
-            poly->GetPointData()->AddArray(a);
-        }
-        else if (f.type() == FieldType::scalar)
-        {
-            vtkNew<vtkDoubleArray> a;
-            a->SetName(name.c_str());
-            a->SetNumberOfValues(vtkIdType(n));
-            const auto& d = set.template field<scalar>(name);
-            for (std::size_t i = 0; i < n; ++i) a->SetValue(vtkIdType(i), d[i]);
-            poly->GetPointData()->AddArray(a);
-        }
-        else
-        {
-            vtkNew<vtkDoubleArray> a;
-            a->SetName(name.c_str());
-            a->SetNumberOfComponents(3);
-            a->SetNumberOfTuples(vtkIdType(n));
-            const auto& d = set.template field<Vector<Dim>>(name);
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                double v[3] = {0, 0, 0};
-                for (int k = 0; k < Dim; ++k) v[k] = d[i][k];
-                a->SetTuple(vtkIdType(i), v);
-            }
-            poly->GetPointData()->AddArray(a);
+            double v[3] = {0, 0, 0};
+            for (int k = 0; k < Dim; ++k) v[k] = d[i][k];
+            a->SetTuple(vtkIdType(i), v);
         }
     }
+    poly.GetPointData()->AddArray(a);
+}
 
+// Written beside `file` and renamed, so that a reader never sees half a file.
+void writePolyData(vtkPolyData& poly, const fs::path& file)
+{
     fs::create_directories(file.parent_path());
     const fs::path temporary = file.string() + ".tmp";
     vtkNew<vtkXMLPolyDataWriter> writer;
@@ -97,9 +104,25 @@ void writeVTP(const ParticleSet<Dim>& set, const fs::path& file, const std::vect
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();  // raw binary: smaller and faster than base64
     writer->SetFileName(temporary.c_str());
-    writer->SetInputData(poly);
+    writer->SetInputData(&poly);
     if (writer->Write() != 1) throw FatalError(temporary.string(), 0, "VTK could not write this file (disk full?)");
     fs::rename(temporary, file);
+}
+
+}  // namespace
+
+template<int Dim>
+void writeVTP(const ParticleSet<Dim>& set, const fs::path& file, const std::vector<std::string>& fields)
+{
+    vtkNew<vtkPolyData> poly;
+    addParticlePoints(set, *poly);
+    for (const std::string& name : set.fieldNames())
+    {
+        if (name == "position") continue;
+        if (!fields.empty() && std::find(fields.begin(), fields.end(), name) == fields.end()) continue;
+        addFieldArray(set, name, *poly);
+    }
+    writePolyData(*poly, file);
 }
 
 PVDSeries::PVDSeries(fs::path pvdFile, double restartTime) : file_(std::move(pvdFile))
