@@ -53,36 +53,14 @@ Inlets<Dim> Inlets<Dim>::read(const fs::path& caseDir, double dx, double R, doub
             throw FatalError(box.file(), box.line(), where + ".buffer: the buffer is " + std::to_string(z.depth)
                              + " m deep along the direction; expected at least the kernel support plus a spacing, "
                              + std::to_string(R + dx) + " m");
-        double top = -std::numeric_limits<double>::max();  // the box's highest corner
-        for (int corner = 0; corner < (1 << Dim); ++corner)
-        {
-            Vector<Dim> x;
-            for (int k = 0; k < Dim; ++k) x[k] = (corner >> k) & 1 ? z.upper[k] : z.lower[k];
-            top = std::max(top, inlets.height(x));
-        }
+        const double top = inlets.highestCorner(z);
         if (z.type == Type::velocity) z.speed = d.getChecked<double>("velocity", [](double v) { return v > 0; }, "a speed > 0 [m/s]");
         // Filled only inside the box: a level above it would hold a pressure with no water for it.
         const auto withinBox = [top](double level) { return level <= top + 1e-12; };
         const std::string expected = "a level no higher than the buffer's top, " + std::to_string(top) + " m";
         z.level = z.type == Type::level ? d.getChecked<double>("level", withinBox, expected)
                                         : d.getCheckedOrDefault<double>("level", top, withinBox, expected);
-        // One layer's lattice: cell centres of the box's cross-section at spacing dx.
-        std::array<long, Dim> n{};
-        long points = 1;
-        for (int k = 0; k < Dim; ++k)
-            if (k != z.axis) n[std::size_t(k)] = long(std::floor((z.upper[k] - z.lower[k]) / dx + 0.5)), points *= n[std::size_t(k)];
-        for (long q = 0; q < points; ++q)
-        {
-            Vector<Dim> x;
-            long rest = q;
-            for (int k = 0; k < Dim; ++k)
-            {
-                if (k == z.axis) { x[k] = z.plane; continue; }
-                x[k] = z.lower[k] + (double(rest % n[std::size_t(k)]) + 0.5) * dx;
-                rest /= n[std::size_t(k)];
-            }
-            z.crossSection.push_back(x);
-        }
+        inlets.fillCrossSection(z);
         bool belowLevel = false;
         for (const Vector<Dim>& x : z.crossSection) belowLevel = belowLevel || inlets.height(x - z.sign * 0.5 * dx * Vector<Dim>::Unit(z.axis)) < z.level;
         if (!belowLevel)
@@ -90,6 +68,41 @@ Inlets<Dim> Inlets<Dim>::read(const fs::path& caseDir, double dx, double R, doub
         inlets.zones_.push_back(std::move(z));
     }
     return inlets;
+}
+
+template<int Dim>
+double Inlets<Dim>::highestCorner(const Zone& z) const
+{
+    double top = -std::numeric_limits<double>::max();
+    for (int corner = 0; corner < (1 << Dim); ++corner)
+    {
+        Vector<Dim> x;
+        for (int k = 0; k < Dim; ++k) x[k] = (corner >> k) & 1 ? z.upper[k] : z.lower[k];
+        top = std::max(top, height(x));
+    }
+    return top;
+}
+
+template<int Dim>
+void Inlets<Dim>::fillCrossSection(Zone& z) const
+{
+    // Cell centres of the box's cross-section at spacing dx, on the plane.
+    std::array<long, Dim> n{};
+    long points = 1;
+    for (int k = 0; k < Dim; ++k)
+        if (k != z.axis) n[std::size_t(k)] = long(std::floor((z.upper[k] - z.lower[k]) / dx_ + 0.5)), points *= n[std::size_t(k)];
+    for (long q = 0; q < points; ++q)
+    {
+        Vector<Dim> x;
+        long rest = q;
+        for (int k = 0; k < Dim; ++k)
+        {
+            if (k == z.axis) { x[k] = z.plane; continue; }
+            x[k] = z.lower[k] + (double(rest % n[std::size_t(k)]) + 0.5) * dx_;
+            rest /= n[std::size_t(k)];
+        }
+        z.crossSection.push_back(x);
+    }
 }
 
 template<int Dim>
@@ -173,12 +186,20 @@ void Inlets<Dim>::feed(ParticleSet<Dim>& water)
 {
     if (zones_.empty()) return;
     if (!water.hasField("inlet")) water.template addField<label>("inlet", 0);
-    auto& tag = water.template field<label>("inlet");
-    const auto& m = water.template field<scalar>("mass");
     for (Zone& z : zones_) z.enteredLast = z.returnedLast = 0, z.massLast = z.massReturnedLast = 0;
+    releaseAndTakeBack(water);
+    addLayers(water);
+    filled_ = true;
+    imposeBuffers(water);
+}
 
+template<int Dim>
+void Inlets<Dim>::releaseAndTakeBack(ParticleSet<Dim>& water)
+{
     // Buffer water past its plane joins the flow; the flow's water inside a buffer leaves (at the
     // first feed: the water the case was made with there, which the buffer replaces).
+    auto& tag = water.template field<label>("inlet");
+    const auto& m = water.template field<scalar>("mass");
     std::vector<char> keep(water.size(), 1);
     std::size_t removed = 0, replacedCount = 0;
     double replaced = 0;
@@ -211,7 +232,11 @@ void Inlets<Dim>::feed(ParticleSet<Dim>& water)
     if (removed) water.keep(keep);
     if (replacedCount)
         std::cout << "Inlets: " << replacedCount << " water particles (" << replaced << " kg) inside the buffers replaced by their lattices\n";
+}
 
+template<int Dim>
+void Inlets<Dim>::addLayers(ParticleSet<Dim>& water)
+{
     // New layers behind the rearmost one while they fit in the buffer (all of them in an empty one).
     for (std::size_t k = 0; k < zones_.size(); ++k)
     {
@@ -228,8 +253,11 @@ void Inlets<Dim>::feed(ParticleSet<Dim>& water)
         }
         z.massTotal += z.massLast - z.massReturnedLast;
     }
-    filled_ = true;
+}
 
+template<int Dim>
+void Inlets<Dim>::imposeBuffers(const ParticleSet<Dim>& water)
+{
     // What the solver takes as given: the buffers' velocity and hydrostatic pressure.
     const std::size_t n = water.size();
     const auto& tags = water.template field<label>("inlet");

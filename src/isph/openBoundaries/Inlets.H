@@ -81,6 +81,8 @@ private:
     };
 
     Vector<Dim> normal(const Zone& z) const;
+    double highestCorner(const Zone& z) const;  // the height of the buffer box's highest corner
+    void fillCrossSection(Zone& z) const;       // one layer's lattice (read)
     double behindPlane(const Zone& z, const Vector<Dim>& x) const { return z.sign * (x[z.axis] - z.plane); }
     bool inBuffer(const Zone& z, const Vector<Dim>& x) const;
     double height(const Vector<Dim>& x) const;
@@ -91,6 +93,11 @@ private:
     }
     double inflowVelocity(const Zone& z, const ParticleSet<Dim>& water) const;
     void addLayer(ParticleSet<Dim>& water, std::size_t zone, double s);
+    // The steps of feed: buffer water past its plane joins the flow and the flow's water in a
+    // buffer leaves; new layers behind the rearmost; the buffers' imposed velocity and pressure.
+    void releaseAndTakeBack(ParticleSet<Dim>& water);
+    void addLayers(ParticleSet<Dim>& water);
+    void imposeBuffers(const ParticleSet<Dim>& water);
 
     std::vector<Zone> zones_;
     double dx_ = 0, R_ = 0, rho_ = 0;
