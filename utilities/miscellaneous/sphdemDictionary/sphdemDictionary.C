@@ -126,6 +126,45 @@ std::string edit(const std::string& text, const Dictionary& top, const std::stri
     return out.insert(at, added);
 }
 
+// -set, -add or -remove on -entry, in the file's text; the result is parsed before it replaces
+// the file, so that a bad edit never reaches the disk.
+void editInPlace(const ArgList& args, const Dictionary& dict, const std::string& file)
+{
+    if (!args.found("entry")) throw FatalError("sphdemDictionary: -set, -add and -remove need -entry <name>");
+    const std::string text = readTextFile(file);
+    std::string value;
+    if (!args.found("remove")) value = args.option(args.found("set") ? "set" : "add");
+    const std::string edited = edit(text, dict, file, args.option("entry"), args.found("remove") ? nullptr : &value);
+    DictionaryParser check;
+    check.setCaseDirectory(args.caseDir());
+    check.parseText(edited, file);
+    writeFileAtomically(file, [&](std::ostream& os) { os << edited; });
+}
+
+// -entry: its keywords (-keywords), its value (-value), or the entry as written.
+void printEntry(const ArgList& args, const Dictionary& dict, const std::string& file)
+{
+    const std::vector<std::string> parts = splitPath(args.option("entry"));
+    const Located l = locate(dict, parts);
+    if (!l.entry) throw FatalError(file, 0, "entry '" + args.option("entry") + "' not found");
+    if (args.found("keywords"))
+    {
+        if (!l.entry->isDict()) throw FatalError(file, l.entry->line, "entry '" + args.option("entry") + "' is not a dictionary");
+        for (const std::string& k : l.entry->dict().keys()) std::cout << k << '\n';
+    }
+    else if (args.found("value"))
+    {
+        if (l.entry->isDict()) l.entry->dict().write(std::cout, 0);
+        else std::cout << joinTokens(l.entry->tokens()) << '\n';
+    }
+    else
+    {
+        Dictionary one;
+        one.add(*l.entry);
+        one.write(std::cout, 0);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -151,51 +190,13 @@ int main(int argc, char** argv)
         parser.setCaseDirectory(args.caseDir());
         const Dictionary dict = parser.parseFile(file);
 
-        const bool editing = args.found("set") || args.found("add") || args.found("remove");
-        if (editing)
-        {
-            if (!args.found("entry")) throw FatalError("sphdemDictionary: -set, -add and -remove need -entry <name>");
-            const std::string text = readTextFile(file);
-            std::string value;
-            if (!args.found("remove")) value = args.option(args.found("set") ? "set" : "add");
-            const std::string edited = edit(text, dict, file, args.option("entry"), args.found("remove") ? nullptr : &value);
-            // Parse the result before it replaces the file: a bad edit must not reach the disk.
-            DictionaryParser check;
-            check.setCaseDirectory(args.caseDir());
-            check.parseText(edited, file);
-            writeFileAtomically(file, [&](std::ostream& os) { os << edited; });
-            return 0;
-        }
-
-        if (args.found("entry"))
-        {
-            const std::vector<std::string> parts = splitPath(args.option("entry"));
-            const Located l = locate(dict, parts);
-            if (!l.entry) throw FatalError(file, 0, "entry '" + args.option("entry") + "' not found");
-            if (args.found("keywords"))
-            {
-                if (!l.entry->isDict()) throw FatalError(file, l.entry->line, "entry '" + args.option("entry") + "' is not a dictionary");
-                for (const std::string& k : l.entry->dict().keys()) std::cout << k << '\n';
-            }
-            else if (args.found("value"))
-            {
-                if (l.entry->isDict()) l.entry->dict().write(std::cout, 0);
-                else std::cout << joinTokens(l.entry->tokens()) << '\n';
-            }
-            else
-            {
-                Dictionary one;
-                one.add(*l.entry);
-                one.write(std::cout, 0);
-            }
-            return 0;
-        }
-        if (args.found("keywords"))
+        if (args.found("set") || args.found("add") || args.found("remove")) editInPlace(args, dict, file);
+        else if (args.found("entry")) printEntry(args, dict, file);
+        else if (args.found("keywords"))
         {
             for (const std::string& k : dict.keys()) std::cout << k << '\n';
-            return 0;
         }
-        std::cout << dict.toFileText();
+        else std::cout << dict.toFileText();
         return 0;
     }
     catch (const std::exception& e)
