@@ -70,6 +70,86 @@ inline Vector<Dim> tangentialForce(const ContactGeometry<Dim>& c, double kt, dou
     return ft;
 }
 
+// The normal law's elastic force at this overlap and its dashpot coefficient, and the tangential
+// spring's stiffness and damping.
+struct ContactCoefficients
+{
+    double elasticForce = 0, etaN = 0, kt = 0, etaT = 0;
+};
+
+template<class L, int Dim>
+inline ContactCoefficients contactCoefficients(const ContactGeometry<Dim>& c, const InteractionProperties& p)
+{
+    ContactCoefficients k;
+    if constexpr (L::normal == NormalLaw::linear)
+    {
+        k.etaN = 2 * p.dampingRatio * std::sqrt(c.effectiveMass * p.stiffness);
+        k.elasticForce = p.stiffness * std::max(c.overlap, 0.0);
+        k.kt = p.tangentialStiffnessRatio * p.stiffness;
+        k.etaT = 2 * p.dampingRatio * std::sqrt(c.effectiveMass * k.kt);
+    }
+    else
+    {
+        // Hertz F = 4/3 E* sqrt(R*) delta^3/2, contact stiffness S_n = 2 E* a, a = sqrt(R* delta);
+        // Mindlin S_t = 8 G* a. Damping 2 sqrt(5/6) zeta sqrt(S m*) (Tsuji et al. 1992 as in LIGGGHTS).
+        const double a = std::sqrt(c.effectiveRadius * std::max(c.overlap, 0.0));
+        const double Sn = 2 * p.effectiveYoungsModulus * a;
+        const double factor = 2 * std::sqrt(5.0 / 6.0) * p.dampingRatio;
+        k.elasticForce = 4.0 / 3.0 * p.effectiveYoungsModulus * a * std::max(c.overlap, 0.0);
+        k.etaN = factor * std::sqrt(Sn * c.effectiveMass);
+        k.kt = 8 * p.effectiveShearModulus * a;
+        k.etaT = factor * std::sqrt(k.kt * c.effectiveMass);
+    }
+    return k;
+}
+
+// A force evaluated at step n+1 acts from n+1/2 to n+3/2. A contact that begins or ends
+// inside a step (at the fraction phi of it) would get a dashpot impulse off by up to half a
+// step, and for heavy damping (e = 0.1) that is several percent of the restitution at
+// t_c / 50. Weighting the dashpot by the time the contact really lasts in that window, and
+// adding the spring impulse the kink misses, makes both exact for an overlap linear in time.
+// (Hertzian spring and dashpot vanish continuously at zero overlap and need no correction.)
+struct CrossingCorrection
+{
+    bool crossing = false;  // the contact began or ended during the step
+    double dashpot = 1, springImpulse = 0;
+};
+
+template<class L, int Dim>
+inline CrossingCorrection crossingCorrection(const ContactGeometry<Dim>& c, const InteractionProperties& p, double before,
+                                             double dt)
+{
+    CrossingCorrection k;
+    k.crossing = dt > 0 && (before < 0) != (c.overlap < 0);
+    if (L::normal == NormalLaw::linear && k.crossing)
+    {
+        const double speed = std::abs(c.overlap - before) / dt;
+        const double phi = c.overlap > 0 ? c.overlap / (c.overlap - before) : before / (before - c.overlap);
+        k.dashpot = c.overlap > 0 ? phi + 0.5 : phi - 0.5;
+        k.springImpulse = p.stiffness * speed * dt * (phi - 0.5) * (phi - 0.5) / 2;
+    }
+    return k;
+}
+
+// The rolling resistance's torque on body 1 under the normal force `compressive`.
+template<class L, int Dim>
+inline Spin<Dim> rollingTorque(const ContactGeometry<Dim>& c, const InteractionProperties& p, double compressive, double dt)
+{
+    if constexpr (L::rolling == RollingLaw::constantTorque)
+    {
+        // Constant torque mu_r R* F_n against the relative rolling. Below the spin the torque removes
+        // in two steps it acts viscously, so it stops rolling without reversing it (no chatter).
+        const double torque = p.rollingFriction * c.effectiveRadius * compressive;
+        const double spin = spinNorm(c.relativeSpin);
+        const double regular = std::max(2 * torque * dt / c.rollingInertia, 1e-300);
+        return -torque / std::max(spin, regular) * c.relativeSpin;
+    }
+    else if constexpr (L::rolling == RollingLaw::viscous)
+        return -p.rollingDamping * c.relativeSpin;
+    else
+        return zeroSpin<Dim>();
+}
+
 // `spring` is the tangential displacement history of this contact (zero at first touch);
 // dt advances it (dt = 0 evaluates without advancing, e.g. at start-up). An overlap <= 0 is a
 // contact that ended during the step: it gets its remaining normal impulse, nothing else.
@@ -82,72 +162,28 @@ inline ContactForce<Dim> contactForce(const ContactGeometry<Dim>& c, const Inter
     const double vn = c.relativeVelocity.dot(n);  // > 0 approaching
     // Overlap at the start of the step (linear in time over one step).
     const double before = c.overlap - dt * c.slipVelocity.dot(n);
-    double kt = 0, etaT = 0, etaN;
-    if constexpr (L::normal == NormalLaw::linear)
-    {
-        etaN = 2 * p.dampingRatio * std::sqrt(c.effectiveMass * p.stiffness);
-        out.normalForce = p.stiffness * std::max(c.overlap, 0.0);
-        kt = p.tangentialStiffnessRatio * p.stiffness;
-        etaT = 2 * p.dampingRatio * std::sqrt(c.effectiveMass * kt);
-    }
-    else
-    {
-        // Hertz F = 4/3 E* sqrt(R*) delta^3/2, contact stiffness S_n = 2 E* a, a = sqrt(R* delta);
-        // Mindlin S_t = 8 G* a. Damping 2 sqrt(5/6) zeta sqrt(S m*) (Tsuji et al. 1992 as in LIGGGHTS).
-        const double a = std::sqrt(c.effectiveRadius * std::max(c.overlap, 0.0));
-        const double Sn = 2 * p.effectiveYoungsModulus * a;
-        const double factor = 2 * std::sqrt(5.0 / 6.0) * p.dampingRatio;
-        out.normalForce = 4.0 / 3.0 * p.effectiveYoungsModulus * a * std::max(c.overlap, 0.0);
-        etaN = factor * std::sqrt(Sn * c.effectiveMass);
-        kt = 8 * p.effectiveShearModulus * a;
-        etaT = factor * std::sqrt(kt * c.effectiveMass);
-    }
-    // A force evaluated at step n+1 acts from n+1/2 to n+3/2. A contact that begins or ends
-    // inside a step (at the fraction phi of it) would get a dashpot impulse off by up to half a
-    // step, and for heavy damping (e = 0.1) that is several percent of the restitution at
-    // t_c / 50. Weighting the dashpot by the time the contact really lasts in that window, and
-    // adding the spring impulse the kink misses, makes both exact for an overlap linear in time.
-    // (Hertzian spring and dashpot vanish continuously at zero overlap and need no correction.)
-    double dashpot = 1, springImpulse = 0;
-    const bool crossing = dt > 0 && (before < 0) != (c.overlap < 0);
-    if (L::normal == NormalLaw::linear && crossing)
-    {
-        const double speed = std::abs(c.overlap - before) / dt;
-        const double phi = c.overlap > 0 ? c.overlap / (c.overlap - before) : before / (before - c.overlap);
-        dashpot = c.overlap > 0 ? phi + 0.5 : phi - 0.5;
-        springImpulse = p.stiffness * speed * dt * (phi - 0.5) * (phi - 0.5) / 2;
-    }
+    const ContactCoefficients k = contactCoefficients<L>(c, p);
+    const CrossingCorrection cross = crossingCorrection<L>(c, p, before, dt);
     out.tangential.setZero();
     out.rollingTorque = zeroSpin<Dim>();
     if (c.overlap <= 0)
     {
         // Ended during the step: the remaining normal impulse only.
         spring.setZero();
-        out.normalForce = L::normal == NormalLaw::linear && crossing ? dashpot * etaN * vn + springImpulse : 0.0;
+        out.normalForce = L::normal == NormalLaw::linear && cross.crossing ? cross.dashpot * k.etaN * vn + cross.springImpulse : 0.0;
         out.force = -out.normalForce * n;
         return out;
     }
-    out.normalForce += dashpot * etaN * vn + springImpulse;
+    out.normalForce = k.elasticForce;
+    out.normalForce += cross.dashpot * k.etaN * vn + cross.springImpulse;
     out.force = -out.normalForce * n;
     const double compressive = std::max(out.normalForce, 0.0);
-
     if constexpr (L::tangential != TangentialLaw::none)
     {
-        out.tangential = tangentialForce(c, kt, etaT, p.friction * compressive, spring, dt);
+        out.tangential = tangentialForce(c, k.kt, k.etaT, p.friction * compressive, spring, dt);
         out.force += out.tangential;
     }
-
-    if constexpr (L::rolling == RollingLaw::constantTorque)
-    {
-        // Constant torque mu_r R* F_n against the relative rolling. Below the spin the torque removes
-        // in two steps it acts viscously, so it stops rolling without reversing it (no chatter).
-        const double torque = p.rollingFriction * c.effectiveRadius * compressive;
-        const double spin = spinNorm(c.relativeSpin);
-        const double regular = std::max(2 * torque * dt / c.rollingInertia, 1e-300);
-        out.rollingTorque = -torque / std::max(spin, regular) * c.relativeSpin;
-    }
-    else if constexpr (L::rolling == RollingLaw::viscous)
-        out.rollingTorque = -p.rollingDamping * c.relativeSpin;
+    out.rollingTorque = rollingTorque<L>(c, p, compressive, dt);
     return out;
 }
 
