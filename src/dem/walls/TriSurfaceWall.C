@@ -22,6 +22,80 @@ namespace sphdem
 
 namespace fs = std::filesystem;
 
+namespace
+{
+
+// 3D: the surface's points and triangles (degenerate slivers skipped: their edges belong to the
+// neighbours), each edge once with every triangle's edge ids, and the triangles' unit normals.
+void readTriangles(vtkPolyData& surface, std::vector<Vector3>& points, std::vector<std::array<unsigned, 3>>& elements,
+                   std::vector<std::array<long, 3>>& elementEdges, std::vector<std::array<unsigned, 2>>& edges,
+                   std::vector<Vector3>& normals)
+{
+    for (vtkIdType p = 0; p < surface.GetNumberOfPoints(); ++p)
+    {
+        double q[3];
+        surface.GetPoint(p, q);
+        points.emplace_back(q[0], q[1], q[2]);
+    }
+    vtkNew<vtkIdList> ids;
+    std::map<std::pair<unsigned, unsigned>, long> edgeIds;
+    for (vtkIdType c = 0; c < surface.GetNumberOfCells(); ++c)
+    {
+        surface.GetCellPoints(c, ids);
+        if (ids->GetNumberOfIds() != 3) continue;
+        const std::array<unsigned, 3> t{unsigned(ids->GetId(0)), unsigned(ids->GetId(1)), unsigned(ids->GetId(2))};
+        const Vector3 n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+        if (n.norm() == 0) continue;
+        std::array<long, 3> te;
+        for (int k = 0; k < 3; ++k)
+        {
+            const auto key = std::minmax(t[k], t[(k + 1) % 3]);
+            const auto [it, added] = edgeIds.emplace(std::pair<unsigned, unsigned>(key.first, key.second), long(edges.size()));
+            if (added) edges.push_back({key.first, key.second});
+            te[k] = it->second;
+        }
+        elements.push_back(t);
+        elementEdges.push_back(te);
+        normals.push_back(n.normalized());
+    }
+}
+
+// 2D: the section of the surface by the plane z = z0: its points and segments (zero-length ones
+// skipped), with their unit normals in the plane.
+void readSection(vtkPolyData& surface, double z0, std::vector<Vector2>& points, std::vector<std::array<unsigned, 2>>& elements,
+                 std::vector<Vector2>& normals)
+{
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(0, 0, z0);
+    plane->SetNormal(0, 0, 1);
+    vtkNew<vtkCutter> cutter;
+    cutter->SetCutFunction(plane);
+    cutter->SetInputData(&surface);
+    cutter->Update();
+    vtkPolyData* section = cutter->GetOutput();
+    for (vtkIdType p = 0; p < section->GetNumberOfPoints(); ++p)
+    {
+        double q[3];
+        section->GetPoint(p, q);
+        points.emplace_back(q[0], q[1]);
+    }
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < section->GetNumberOfCells(); ++c)
+    {
+        section->GetCellPoints(c, ids);
+        for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
+        {
+            const unsigned a = unsigned(ids->GetId(k)), b = unsigned(ids->GetId(k + 1));
+            const Vector2 d = points[b] - points[a];
+            if (d.norm() == 0) continue;
+            elements.push_back({a, b});
+            normals.push_back(Vector2(-d.y(), d.x()).normalized());
+        }
+    }
+}
+
+}  // namespace
+
 template<int Dim>
 TriSurfaceWall<Dim>::TriSurfaceWall(const std::string& name, const Dictionary& dict, const fs::path& caseDir)
     : Wall<Dim>(name, dict)
@@ -30,36 +104,7 @@ TriSurfaceWall<Dim>::TriSurfaceWall(const std::string& name, const Dictionary& d
     const fs::path file = surfaceFile(dict, caseDir);
     file_ = file.filename().string();
     vtkSmartPointer<vtkPolyData> surface = readSurfaceMesh(file, readSurfaceTransform(dict));
-    vtkNew<vtkIdList> ids;
-    if constexpr (Dim == 3)
-    {
-        for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
-        {
-            double q[3];
-            surface->GetPoint(p, q);
-            points_.emplace_back(q[0], q[1], q[2]);
-        }
-        std::map<std::pair<unsigned, unsigned>, long> edgeIds;
-        for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
-        {
-            surface->GetCellPoints(c, ids);
-            if (ids->GetNumberOfIds() != 3) continue;
-            const std::array<unsigned, 3> t{unsigned(ids->GetId(0)), unsigned(ids->GetId(1)), unsigned(ids->GetId(2))};
-            const Vector3 n = (points_[t[1]] - points_[t[0]]).cross(points_[t[2]] - points_[t[0]]);
-            if (n.norm() == 0) continue;  // degenerate sliver: its edges belong to the neighbours
-            std::array<long, 3> te;
-            for (int k = 0; k < 3; ++k)
-            {
-                const auto key = std::minmax(t[k], t[(k + 1) % 3]);
-                const auto [it, added] = edgeIds.emplace(std::pair<unsigned, unsigned>(key.first, key.second), long(edges_.size()));
-                if (added) edges_.push_back({key.first, key.second});
-                te[k] = it->second;
-            }
-            elements_.push_back(t);
-            elementEdges_.push_back(te);
-            elementNormals_.push_back(n.normalized());
-        }
-    }
+    if constexpr (Dim == 3) readTriangles(*surface, points_, elements_, elementEdges_, edges_, elementNormals_);
     else
     {
         // The section of the surface in the plane of the 2D case: at z0, by default the middle of
@@ -67,32 +112,7 @@ TriSurfaceWall<Dim>::TriSurfaceWall(const std::string& name, const Dictionary& d
         double b[6];
         surface->GetBounds(b);
         const double z0 = dict.getOrDefault<double>("z0", 0.5 * (b[4] + b[5]));
-        vtkNew<vtkPlane> plane;
-        plane->SetOrigin(0, 0, z0);
-        plane->SetNormal(0, 0, 1);
-        vtkNew<vtkCutter> cutter;
-        cutter->SetCutFunction(plane);
-        cutter->SetInputData(surface);
-        cutter->Update();
-        vtkPolyData* section = cutter->GetOutput();
-        for (vtkIdType p = 0; p < section->GetNumberOfPoints(); ++p)
-        {
-            double q[3];
-            section->GetPoint(p, q);
-            points_.emplace_back(q[0], q[1]);
-        }
-        for (vtkIdType c = 0; c < section->GetNumberOfCells(); ++c)
-        {
-            section->GetCellPoints(c, ids);
-            for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
-            {
-                const unsigned a = unsigned(ids->GetId(k)), b = unsigned(ids->GetId(k + 1));
-                const Vector2 d = points_[b] - points_[a];
-                if (d.norm() == 0) continue;
-                elements_.push_back({a, b});
-                elementNormals_.push_back(Vector2(-d.y(), d.x()).normalized());
-            }
-        }
+        readSection(*surface, z0, points_, elements_, elementNormals_);
         if (elements_.empty())
             throw FatalError(file.string(), 0, "the surface does not cross the plane z = " + std::to_string(z0)
                                                + " of the 2D case (set z0, translate it, or check its units with 'scale')");
