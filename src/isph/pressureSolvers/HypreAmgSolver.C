@@ -193,7 +193,11 @@ SolverPerformance HypreAmgSolver::solve(const SparseMatrix& A, const VectorX& b,
     // Runs PCG on from the solution so far and reads it back into x with its residual.
     const auto solveOn = [&](bool setupHierarchy) {
         const long iterations = h.runPcg(target, maxIter_, setupHierarchy);
-        if (setupHierarchy) ++setups_, iterationsAfterSetup_ = std::max(iterations, 1L);
+        if (setupHierarchy)
+        {
+            ++setups_;
+            iterationsAfterSetup_ = std::max(iterations, 1L);  // the measure of "too many" later
+        }
         HYPRE_IJVectorGetValues(h.solution, HYPRE_Int(n), h.rowIds.data(), x.data());
         p.finalResidual = relativeResidual(A, b, x, bNorm);
         return iterations;
