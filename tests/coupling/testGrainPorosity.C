@@ -4,7 +4,7 @@
 // Shepard factor must keep the grains there at the mixture's weight, not at half of it); no grains
 // give eps = 1 exactly; the floor eps_min holds.
 
-#include "GrainVolume.H"
+#include "particleSet/GrainVolume.H"
 #include "porosity/GrainPorosity.H"
 #include "testHelpers.H"
 

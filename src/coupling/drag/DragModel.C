@@ -1,6 +1,6 @@
 #include "DragModel.H"
 
-#include "GrainVolume.H"
+#include "particleSet/GrainVolume.H"
 
 namespace sphdem
 {

@@ -1,7 +1,7 @@
 // dragModel Gidaspow: Gidaspow (1994), Ergun in dense beds and Wen & Yu in dilute ones (DragModel.H).
 
 #include "DragModel.H"
-#include "GrainVolume.H"
+#include "particleSet/GrainVolume.H"
 
 #include <algorithm>
 #include <cmath>

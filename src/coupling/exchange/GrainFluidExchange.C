@@ -1,6 +1,6 @@
 #include "GrainFluidExchange.H"
 
-#include "GrainVolume.H"
+#include "particleSet/GrainVolume.H"
 #include "particleSet/ParticleVolume.H"
 #include "kernels/Kernels.H"
 #include "solver/GrainPairs.H"

@@ -1,6 +1,6 @@
 #include "GrainPorosity.H"
 
-#include "GrainVolume.H"
+#include "particleSet/GrainVolume.H"
 #include "error/FatalError.H"
 #include "solver/GrainPairs.H"
 #include "kernels/Kernels.H"

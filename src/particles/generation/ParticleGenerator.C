@@ -1,5 +1,5 @@
 #include "ParticleGenerator.H"
-#include "GrainVolume.H"
+#include "particleSet/GrainVolume.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
