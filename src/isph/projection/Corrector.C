@@ -212,12 +212,10 @@ void IsphSolver<Dim>::wallForces(std::vector<Vector<Dim>>& pressure, std::vector
     }
 }
 
-#define SPHDEM_ISPH_INSTANTIATE(Dim) \
+#define SPHDEM_ISPH_MEMBERS(Dim) \
     template void IsphSolver<Dim>::correct(double); \
     template void IsphSolver<Dim>::applyPressureGradient(double); \
     template void IsphSolver<Dim>::wallForces(std::vector<Vector<Dim>>&, std::vector<Vector<Dim>>&) const;
-SPHDEM_ISPH_INSTANTIATE(2)
-SPHDEM_ISPH_INSTANTIATE(3)
-#undef SPHDEM_ISPH_INSTANTIATE
+SPHDEM_FOR_BOTH_DIMENSIONS(SPHDEM_ISPH_MEMBERS)
 
 }  // namespace sphdem

@@ -323,7 +323,7 @@ double IsphSolver<Dim>::stableDeltaT(double maxCo, StepLimit* limit) const
     return dt;
 }
 
-#define SPHDEM_ISPH_INSTANTIATE(Dim) \
+#define SPHDEM_ISPH_MEMBERS(Dim) \
     template IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>&, const ParticleSet<Dim>*, const IsphSettings<Dim>&, \
                                          std::unique_ptr<PressureSolver>, PhaseTimers&); \
     template void IsphSolver<Dim>::step(double); \
@@ -336,8 +336,6 @@ double IsphSolver<Dim>::stableDeltaT(double maxCo, StepLimit* limit) const
     template std::string IsphSolver<Dim>::fastestParticle() const; \
     template void IsphSolver<Dim>::stopNonFinite(const std::vector<std::size_t>&, const std::string&, double, \
                                                  const std::vector<Vector<Dim>>&) const;
-SPHDEM_ISPH_INSTANTIATE(2)
-SPHDEM_ISPH_INSTANTIATE(3)
-#undef SPHDEM_ISPH_INSTANTIATE
+SPHDEM_FOR_BOTH_DIMENSIONS(SPHDEM_ISPH_MEMBERS)
 
 }  // namespace sphdem

@@ -59,6 +59,10 @@ struct ImposedWater
     std::vector<double> pressure;
 };
 
+// The solver's members are defined in one file per stage group, each of which instantiates its
+// own for both dimensions: it defines SPHDEM_ISPH_MEMBERS(Dim) and calls this.
+#define SPHDEM_FOR_BOTH_DIMENSIONS(members) members(2) members(3)
+
 // Why a step stopped where it did: the limit that chose the stable step.
 enum class StepLimit { none, flowCourant, waveCourant, viscous, acceleration };
 const char* stepLimitName(StepLimit limit);

@@ -82,7 +82,7 @@ void IsphSolver<Dim>::predictWith(const Kernel& kernel, double dt)
     resistanceRate_ = fastestDecay;
 }
 
-template void IsphSolver<2>::predict(double);
-template void IsphSolver<3>::predict(double);
+#define SPHDEM_ISPH_MEMBERS(Dim) template void IsphSolver<Dim>::predict(double);
+SPHDEM_FOR_BOTH_DIMENSIONS(SPHDEM_ISPH_MEMBERS)
 
 }  // namespace sphdem

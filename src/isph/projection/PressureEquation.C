@@ -261,12 +261,10 @@ void IsphSolver<Dim>::refuseNonFiniteSource(double dt) const
     stopNonFinite(bad, "predicted velocity or pressure source in", dt, *f_.x);
 }
 
-#define SPHDEM_ISPH_INSTANTIATE(Dim) \
+#define SPHDEM_ISPH_MEMBERS(Dim) \
     template void IsphSolver<Dim>::detectFreeSurface(); \
     template void IsphSolver<Dim>::assemblePressure(double); \
     template void IsphSolver<Dim>::solvePressure(double);
-SPHDEM_ISPH_INSTANTIATE(2)
-SPHDEM_ISPH_INSTANTIATE(3)
-#undef SPHDEM_ISPH_INSTANTIATE
+SPHDEM_FOR_BOTH_DIMENSIONS(SPHDEM_ISPH_MEMBERS)
 
 }  // namespace sphdem

@@ -94,11 +94,9 @@ void IsphSolver<Dim>::refuseNonFiniteState(double dt)
     stopNonFinite(bad, "velocity or pressure after", dt, xOld_);
 }
 
-#define SPHDEM_ISPH_INSTANTIATE(Dim) \
+#define SPHDEM_ISPH_MEMBERS(Dim) \
     template void IsphSolver<Dim>::shift(double); \
     template void IsphSolver<Dim>::finishStep(double);
-SPHDEM_ISPH_INSTANTIATE(2)
-SPHDEM_ISPH_INSTANTIATE(3)
-#undef SPHDEM_ISPH_INSTANTIATE
+SPHDEM_FOR_BOTH_DIMENSIONS(SPHDEM_ISPH_MEMBERS)
 
 }  // namespace sphdem
