@@ -42,7 +42,7 @@ PorousLocal PorousMedium<Dim>::local(double eps, double d50, double nu) const
     l.porosity = eps;
     l.d50 = d50;
     if (eps >= 1) return l;  // clear water: exactly the Navier-Stokes factors
-    l.addedMass = 1 + addedMassCoefficient_ * (1 - eps) / eps;
+    l.inertia = 1 + addedMassCoefficient_ * (1 - eps) / eps;
     l.viscosityFactor = viscosityByPorosity_ ? 1 / eps : 1.0;
     l.resistance = resistance_->coefficients(eps, d50, nu);
     return l;

@@ -21,7 +21,7 @@ namespace sphdem
 struct PorousLocal
 {
     double porosity = 1, d50 = 0;
-    double addedMass = 1;         // c_r = 1 + C_A (1 - eps)/eps, the added mass's inertia factor
+    double inertia = 1;           // c_r = 1 + C_A (1 - eps)/eps, the added mass's inertia factor
     double viscosityFactor = 1;   // nu_E / nu
     ResistanceCoefficients resistance;
 };

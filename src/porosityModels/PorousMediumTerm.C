@@ -15,7 +15,7 @@ void PorousMediumTerm<Dim>::update(ParticleSet<Dim>& water)
     c.viscosityFactor.resize(n);
     c.linearResistance.resize(n);
     c.quadraticResistance.resize(n);
-    c.solidVelocity.assign(n, Vector<Dim>::Zero());  // the medium does not move
+    c.solidVelocity.resize(n, Vector<Dim>::Zero());  // the medium does not move: zero, always
     const auto& x = water.position();
     double worst = 1;
 #pragma omp parallel for schedule(static) reduction(max : worst)
@@ -24,11 +24,11 @@ void PorousMediumTerm<Dim>::update(ParticleSet<Dim>& water)
         const PorousLocal l = medium_.at(x[i], nu_);
         eps[i] = l.porosity;
         d50[i] = l.d50;
-        c.inertia[i] = l.addedMass;
+        c.inertia[i] = l.inertia;
         c.viscosityFactor[i] = l.viscosityFactor;
         c.linearResistance[i] = l.resistance.a;
         c.quadraticResistance[i] = l.resistance.b;
-        worst = std::max(worst, l.viscosityFactor / l.addedMass);
+        worst = std::max(worst, l.viscosityFactor / l.inertia);
     }
     c.maxViscosityRatio = worst;
 }

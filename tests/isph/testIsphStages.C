@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 using namespace sphdem;
@@ -215,4 +216,29 @@ TEST(IsphStages, TwoPorousMediaAreRefused)
     solver.addTerm(first);
     solver.addTerm(second);
     EXPECT_NE(errorOf([&] { solver.step(dt); }).find("two terms of the water define its porous medium"), std::string::npos);
+}
+
+// The porous step is the terms' to switch on, not a field's: water that carries a porosity field
+// (from setPorosity, or an earlier coupled run) but has no term steps as clear water, bit for bit,
+// as setPorosity's warning says it will without constant/porosityProperties.
+TEST(IsphStages, APorosityFieldWithoutATermIsClearWater)
+{
+    const int n = 10;
+    std::array<ParticleSet<2>, 2> water{periodicWater(n, dx, rho), periodicWater(n, dx, rho)};
+    water[1].addField<scalar>("porosity", 0.5);
+    for (auto& m : water[1].field<scalar>("mass")) m *= 0.5;  // eps rho V0, as setPorosity leaves them
+    PhaseTimers timers;
+    std::vector<IsphSolver<2>> solvers;
+    for (auto& w : water)
+    {
+        for (std::size_t i = 0; i < w.size(); ++i) w.field<Vector2>("U")[i] = Vector2(0.01 * std::sin(2 * M_PI * w.position()[i].y() / (n * dx)), 0);
+        solvers.emplace_back(w, nullptr, periodicSettings(n, dx, rho, 1e-4, g), tightPcg(), timers);
+    }
+    for (int k = 0; k < 5; ++k)
+        for (auto& s : solvers) s.step(dt);
+    for (std::size_t i = 0; i < water[0].size(); ++i)
+    {
+        ASSERT_EQ(water[0].position()[i], water[1].position()[i]) << i;
+        ASSERT_EQ(water[0].field<Vector2>("U")[i], water[1].field<Vector2>("U")[i]) << i;
+    }
 }

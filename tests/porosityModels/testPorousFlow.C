@@ -66,7 +66,7 @@ TEST(PorousFlow, DarcyForchheimerVelocityInAPeriodicBlock)
         const PorousLocal l = medium.medium().local(c.eps, c.d, nu);
         const double a = l.resistance.a, b = l.resistance.b;
         const double U = (-a + std::sqrt(a * a + 4 * b * c.G)) / (2 * b);
-        const double rate = c.eps / l.addedMass * (a + 2 * b * U);  // linearised relaxation rate
+        const double rate = c.eps / l.inertia * (a + 2 * b * U);  // linearised relaxation rate
         const double dt = std::min(1e-3, 0.1 * 1.3 * dx * c.eps / U), steps = std::max(30.0, std::ceil(12 / rate / dt));
         for (int k = 0; k < steps; ++k) solver.step(dt);
         // The particles move with the pore velocity u; Darcy-Forchheimer is for the superficial eps u.

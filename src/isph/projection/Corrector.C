@@ -1,4 +1,4 @@
-// Stage 5 of the ISPH step, the corrector (IsphSolver.H): the pressures from the solution, then
+// The ISPH step's corrector (IsphSolver.H): correct takes the pressures from the solution, then
 //     u = u* - dt kappa grad p / rho0      (kappa = 1 / (c_r D) in porous zones, 1 elsewhere)
 // with the conservative gradient (the negative adjoint of the divergence: energy-stable) or the
 // corrected one (exact for linear p); and the water's force on the walls from the same terms.

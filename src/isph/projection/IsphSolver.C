@@ -42,7 +42,7 @@ double laplacianNormalisation(const Kernel& kernel, double dx, double support, d
 template<int Dim>
 IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* walls, const IsphSettings<Dim>& settings,
                             std::unique_ptr<PressureSolver> pressureSolver, PhaseTimers& timers)
-    : fluid_(fluid), walls_(walls, settings.wall, 0.0), settings_(settings), pressureSolver_(std::move(pressureSolver)), timers_(timers),
+    : fluid_(fluid), walls_(nullptr, settings.wall, 0.0), settings_(settings), pressureSolver_(std::move(pressureSolver)), timers_(timers),
       tNeighbours_(timers.phase("neighbour search")), tPredictor_(timers.phase("predictor")),
       tAssembly_(timers.phase("pressure assembly")), tSolve_(timers.phase("pressure solve")),
       tCorrector_(timers.phase("corrector"))
@@ -68,7 +68,7 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     }
     dx_ = fluid.spacing() > 0 ? fluid.spacing() : std::pow(volume0_, 1.0 / Dim);
     fluid.setSpacing(dx_);
-    walls_ = WallBoundary<Dim>(walls, settings.wall, dx_);  // (the first one checked the wall set's fields)
+    walls_ = WallBoundary<Dim>(walls, settings.wall, dx_);  // checks the wall set's fields
     h_ = settings.kernel.smoothingLengthRatio * dx_;
     support_ = supportRatio(settings.kernel.kernel) * h_;
     refuseCoincidentWater();
@@ -241,8 +241,12 @@ void IsphSolver<Dim>::collectTerms()
                 throw FatalError("term '" + term->name() + "' gives no porosity sized like water set '" + fluid_.name() + "'");
             in_.porous = c;
         }
-        if (const auto* a = term->acceleration()) in_.acceleration = a, ++accelerations;
-        if (const auto* r = term->porosityRate())
+        const auto* a = term->acceleration();
+        const auto* r = term->porosityRate();
+        if ((a && a->size() != nf) || (r && r->size() != nf))
+            throw FatalError("term '" + term->name() + "' gives an acceleration or porosity rate not sized like water set '" + fluid_.name() + "'");
+        if (a) in_.acceleration = a, ++accelerations;
+        if (r)
         {
             if (in_.porosityRate) throw FatalError("two terms of the water give a porosity rate; one of them is '" + term->name() + "'");
             in_.porosityRate = r;

@@ -1,4 +1,4 @@
-// Stage 1 of the ISPH step, the predictor (IsphSolver.H):
+// The ISPH step's predictor (IsphSolver.H):
 //     u* = u + dt (g + nu lap u),  x* = x + dt u*
 // with Morris' viscosity and the walls' mirrored velocity; in a porous medium (Akbari's unified
 // equation) the body and viscous terms carry 1/c_r and nu_E, and the resistance is point-implicit:

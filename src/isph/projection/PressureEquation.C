@@ -1,5 +1,6 @@
-// Stages 2-4 of the ISPH step (IsphSolver.H): the free surface at the predicted positions, the
-// pressure equation mixing the divergence-free and density-invariance conditions,
+// The ISPH step's detectFreeSurface, assemblePressure and solvePressure (IsphSolver.H): the free
+// surface at the predicted positions, the pressure equation mixing the divergence-free and
+// density-invariance conditions,
 //     lap p / rho0 = div u* / dt + alpha (1 - rho* / (eps rho0)) / dt^2,
 // (porous zones: div(eps kappa grad p) / rho0 = (div(eps u*) + d eps/dt) / dt + eps alpha (...)),
 // walls as its Neumann condition through ghost pressures, and its solution.
@@ -121,7 +122,7 @@ void IsphSolver<Dim>::assemblePressure(double dt)
     numberPressureRows();
     sizePressureRows();
     const std::size_t nf = fluid_.size();
-    static thread_local std::vector<std::pair<int, double>> threadRow;
+    static thread_local std::vector<std::pair<int, double>> threadRow;  // each thread's row buffer, kept between steps
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(nf); ++li)
         if (row_[std::size_t(li)] >= 0) fillPressureRow(std::size_t(li), dt, threadRow);

@@ -1,4 +1,4 @@
-// Stages 6-7 of the ISPH step (IsphSolver.H): particle shifting (Skillen et al. 2013) and the end
+// The ISPH step's shift and finishStep (IsphSolver.H): particle shifting (Skillen et al. 2013) and the end
 // of the step: the new positions, the speeds that choose the next step, and the guard that stops
 // a step whose state is no longer finite.
 
