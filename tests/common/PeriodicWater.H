@@ -10,20 +10,23 @@
 namespace sphdem::test
 {
 
-inline ParticleSet<2> periodicWater(int n, double dx, double rho)
+// nx x ny particles of spacing dx on a square lattice, from the origin.
+inline ParticleSet<2> latticeWater(int nx, int ny, double dx, double rho)
 {
     ParticleSet<2> water("water", ParticleKind::fluid);
     water.addField<Vector2>("U");
     water.addField<scalar>("p");
     auto& m = water.addField<scalar>("mass");
-    water.append(std::size_t(n * n));
-    for (int i = 0; i < n * n; ++i)
+    water.append(std::size_t(nx * ny));
+    for (int i = 0; i < nx * ny; ++i)
     {
-        water.position()[std::size_t(i)] = Vector2((i % n + 0.5) * dx, (i / n + 0.5) * dx);
+        water.position()[std::size_t(i)] = Vector2((i % nx + 0.5) * dx, (i / nx + 0.5) * dx);
         m[std::size_t(i)] = rho * dx * dx;
     }
     return water;
 }
+
+inline ParticleSet<2> periodicWater(int n, double dx, double rho) { return latticeWater(n, n, dx, rho); }
 
 // No shifting unless asked for: the tests compare with exact states.
 inline IsphSettings<2> periodicSettings(int n, double dx, double rho, double nu, const Vector2& g, double shifting = 0)

@@ -52,25 +52,10 @@ struct UniformMedium : WaterTerm<2>
     const PorousCoefficients<2>* porousMedium() const override { return &c; }
 };
 
-// Water n wide and m deep above a floor at y = 0 of three layers of wall particles, periodic
+// A floor at y = 0 of three layers of wall particles under water n wide (latticeWater), periodic
 // along x (so the only boundaries are the floor and the free surface). The pressure equation is
 // assembled at the predicted positions, where still water has fallen by dt^2 g: the floor is
 // placed as far down, so that water and walls form one lattice there too.
-ParticleSet<2> waterOnAFloor(int n, int m)
-{
-    ParticleSet<2> water("water", ParticleKind::fluid);
-    water.addField<Vector2>("U");
-    water.addField<scalar>("p");
-    auto& mass = water.addField<scalar>("mass");
-    water.append(std::size_t(n * m));
-    for (int i = 0; i < n * m; ++i)
-    {
-        water.position()[std::size_t(i)] = Vector2((i % n + 0.5) * dx, (i / n + 0.5) * dx);
-        mass[std::size_t(i)] = rho * dx * dx;
-    }
-    return water;
-}
-
 ParticleSet<2> floorOf(int n)
 {
     ParticleSet<2> walls("walls", ParticleKind::wall);
@@ -147,7 +132,7 @@ TEST(IsphStages, PredictorResistanceIsPointImplicit)
 TEST(IsphStages, StillWaterOnAFloorIsHydrostatic)
 {
     const int n = 12, m = 16;
-    ParticleSet<2> water = waterOnAFloor(n, m);
+    ParticleSet<2> water = latticeWater(n, m, dx, rho);
     const ParticleSet<2> walls = floorOf(n);
     PhaseTimers timers;
     IsphSolver<2> solver(water, &walls, floorSettings(n, m), tightPcg(), timers);
