@@ -100,12 +100,13 @@ TEST(IsphStages, PredictorUnderGravityAlone)
 }
 
 // In a uniform medium the resistance is point-implicit: u* = (u + dt g / c_r) / D with
-// D = 1 + dt eps (a + b eps |u|) / c_r, here with dt (a + b |u_r|) eps / c_r = 2.3, far past an
-// explicit step's limit. The only difference from the formula is the order of round-off (1e-15).
+// D = 1 + dt eps (a + b eps |u|) / c_r, here with dt (a + b |u_r|) eps / c_r = 2.65, past an
+// explicit step's stability limit of 2. The only difference from the formula is the order of
+// round-off (1e-15).
 TEST(IsphStages, PredictorResistanceIsPointImplicit)
 {
     const int n = 10;
-    const double eps = 0.4, cr = 1.51, a = 5e4, b = 2e3;
+    const double eps = 0.4, cr = 1.51, a = 1e5, b = 2e3;
     const Vector2 u0(0.02, 0);
     ParticleSet<2> water = periodicWater(n, dx, rho);
     for (auto& u : water.field<Vector2>("U")) u = u0;
@@ -120,6 +121,7 @@ TEST(IsphStages, PredictorResistanceIsPointImplicit)
     const Vector2 expected = (u0 + dt * g / cr) / D;
     for (const Vector2& uStar : solver.predictedVelocity()) EXPECT_NEAR((uStar - expected).norm(), 0.0, 1e-15 * expected.norm());
     EXPECT_NEAR(solver.resistanceRate() * dt, D - 1, 1e-12);
+    EXPECT_GT(D - 1, 2.0) << "the case must be stiffer than an explicit step allows";
 }
 
 // Still water on a floor: u* = dt g everywhere, so the divergence vanishes and the right-hand
