@@ -8,6 +8,7 @@
 #include "case/CaseSettings.H"
 
 #include <iostream>
+#include <limits>
 #include <numeric>
 
 namespace sphdem
@@ -337,7 +338,8 @@ void CoupledSolver<Dim>::chooseNextStep()
     StepLimit limit = StepLimit::none;
     double stable = isph_->stableDeltaT(time_.maxCo(), &limit);
     const char* limitName = stepLimitName(limit);
-    if (coupling_ && coupling_->stableDeltaT() < stable) stable = coupling_->stableDeltaT(), limitName = "the grains' drag on the water";
+    const double dragLimit = coupling_ ? coupling_->stableDeltaT() : std::numeric_limits<double>::max();
+    if (dragLimit < stable) stable = dragLimit, limitName = "the grains' drag on the water";
     // A step a thousand times below the requested one means the flow has blown up: stop cleanly
     // instead of crawling on towards NaN. (Impacts take the step down by 10-20 times; a coupled
     // run that blew up at 2 mm crawled on at 1e-4 of its first step, 150 km/s.)
