@@ -10,6 +10,7 @@ sphdem_library(isph
         projection/IsphSettings.C
         projection/IsphSolver.C
         projection/Predictor.C
+        projection/FreeSurface.C
         projection/PressureEquation.C
         projection/Corrector.C
         projection/Shifting.C

@@ -129,8 +129,7 @@ TEST(IsphStages, PredictorResistanceIsPointImplicit)
 // free-surface particles (height y_s), must then satisfy every row whose support is full (water
 // or floor): the floor's ghost pressures continue the hydrostatic field exactly. Round-off only:
 // 1e-12 of a row's diagonal times rho g H. (Rows whose support the free surface cuts are not
-// exact: there the Dirichlet condition sits at the surface particles' centres, not half a
-// spacing above them.)
+// exact: they miss the support beyond the surface; the next test solves them.)
 TEST(IsphStages, StillWaterOnAFloorIsHydrostatic)
 {
     const int n = 12, m = 16;
@@ -159,6 +158,37 @@ TEST(IsphStages, StillWaterOnAFloorIsHydrostatic)
             ++checked;
         }
     EXPECT_EQ(checked, std::size_t(n * (m - 2)));  // the floor's rows among them
+}
+
+// The same still water solved: the free surface enters as the Dirichlet condition of the support
+// each row misses, so every particle has a row and the pressure is that of its depth below a
+// surface half a spacing above the top layer, rho g (y_s + dx/2 - y). The missing neighbours are
+// mirror images (p = -p_i), which continues the linear field exactly only for the nearest ones,
+// so the top rows read a little high: measured 0.14 rho g dx, the offset carried down to the
+// floor. Bound: 0.2 rho g dx everywhere (the hard condition, p = 0 on the top layer, is 0.5 rho g
+// dx off; missing neighbours at p = 0 instead of mirrored, 0.9), and the top layer at least
+// 0.4 rho g dx (a hard zero fails it).
+TEST(IsphStages, StillWaterPressureIsThatOfItsDepth)
+{
+    const int n = 12, m = 16;
+    ParticleSet<2> water = latticeWater(n, m, dx, rho);
+    const ParticleSet<2> walls = floorOf(n);
+    PhaseTimers timers;
+    IsphSolver<2> solver(water, &walls, floorSettings(n, m), tightPcg(), timers);
+    toFreeSurface(solver);
+    solver.assemblePressure(dt);
+    solver.solvePressure(dt);
+    solver.correct(dt);
+    ASSERT_EQ(solver.nPressureRows(), water.size()) << "every particle has a pressure row";
+    const double ys = (m - 0.5) * dx + dt * dt * g.y(), rhoG = rho * -g.y();
+    double worst = 0;
+    for (std::size_t i = 0; i < water.size(); ++i)
+    {
+        const double y = water.position()[i].y() + dt * dt * g.y(), p = water.field<scalar>("p")[i];
+        worst = std::max(worst, std::abs(p - rhoG * (ys + 0.5 * dx - y)));
+        if (y > ys - 0.5 * dx) EXPECT_GT(p, 0.4 * rhoG * dx) << "top layer at x = " << water.position()[i].x() / dx << " dx";
+    }
+    EXPECT_LT(worst, 0.2 * rhoG * dx);
 }
 
 // The corrected gradient is exact for a linear pressure wherever its moment matrix is regular,

@@ -1,15 +1,13 @@
 """Hydrostatic tank: pressure against p = rho g (H - y), the free-surface drift and the largest
 velocity at the last time; writes postProcessing/hydrostatics/ (CSV) and a PNG. The pressure error
-is the median of its L2 over the write times from 0.5 s: with the conservative gradient the
-surface layers' rearrangement sends pressure waves through the tank, and single times read
-0.6-38% (26 times from 0.5 to 1 s in each of 14 runs whose round-off differed; their means
-1.4-3.5%), so that the last time alone passed or failed by the round-off of the run. With
---check it exits non-zero when a bound of the validation is broken: pressure L2 error 2% of
-rho g H (3% with the conservative gradient, see `waves`), surface drift
-0.5 dx, velocity 1% of sqrt(g H) with the corrected pressure gradient (consistent for linear fields:
-still water is an exact state) and 5% with the conservative one (zero-order inconsistent where the
-free surface cuts the support: the surface layers rearrange by a fraction of a spacing, measured
-2.4-3.8%; the bound still catches a blow-up or a doubling).
+is the largest of its L2 over the write times from 0.1 s. With --check it exits non-zero when a
+bound of the validation is broken: pressure L2 error 1.5% of rho g H with the default
+(conservative) gradient and 2% with the corrected one (it keeps p = 0 on the top layer, half a
+spacing below the surface), surface drift 0.5 dx, velocity 1% of sqrt(g H) with the corrected
+gradient (consistent for linear fields: still water is an exact state) and 5% with the
+conservative one (zero-order inconsistent on a disordered or cut support: the square lattice
+rearranges by a fraction of a spacing under pressure, measured 2.7-3.2%; the bound still catches a
+blow-up or a doubling).
 The function objects of system/controlDict, their median over the second half second (the
 pressure waves make single rows scatter; the means of 16 such runs read the probes 0.3-2.8% off,
 the walls' weight -2.2% to +0.8%; the medians of 7 the probes 0.8-2.0%), against the same hydrostatics
@@ -47,8 +45,10 @@ def pressure_error(data):
     return np.sqrt(np.mean((data["p"] - rho * g * (H - data["position"][:, 1])) ** 2)) / (rho * g * H)
 
 
-errors = [pressure_error(data) for time, data in series if time >= 0.5 - 1e-9]
-l2 = float(np.median(errors)) if errors else pressure_error(water)
+# The largest error of the write times from 0.1 s (after the start's adjustment), not a median:
+# a smooth pressure must hold at every time.
+errors = [pressure_error(data) for time, data in series if time >= 0.1 - 1e-9]
+l2 = float(np.max(errors)) if errors else pressure_error(water)
 surface = water["freeSurface"] > 0
 top0 = H - dx / 2
 drift = abs(np.mean(y[surface & (y > H - 2 * dx)]) - top0) / dx
@@ -58,8 +58,8 @@ gradient = found.group(1) if found else "conservative"
 order = np.argsort(y)
 sphdemPost.write_csv(case / "postProcessing" / "hydrostatics" / "pressureProfile.csv", "y_m,p_Pa,p_exact_Pa",
                      [y[order], p[order], exact[order]], f"sphdem hydrostaticTank at t = {t} s; exact p = rho g (H - y)")
-print(f"{gradient} gradient, t = {t:g} s: pressure L2 error {100 * l2:.3f}% of rho g H (median of {len(errors)} times from 0.5 s; "
-      f"largest {100 * max(errors, default=l2):.3f}%), surface drift {drift:.3f} dx, max |U| {100 * speed:.4f}% of sqrt(gH)")
+print(f"{gradient} gradient, t = {t:g} s: pressure L2 error {100 * l2:.3f}% of rho g H (the largest of {len(errors)} times from 0.1 s; "
+      f"median {100 * float(np.median(errors)) if errors else 100 * l2:.3f}%), surface drift {drift:.3f} dx, max |U| {100 * speed:.4f}% of sqrt(gH)")
 
 import matplotlib
 matplotlib.use("Agg")
@@ -91,11 +91,12 @@ print(f"  function objects (median over t >= 0.5 s): gauges {', '.join(f'{x:.5f}
       f"walls' vertical force {100 * floor_force:+.2f}% of the weight")
 
 # name, value, bound, unit (relative: of rho g H, sqrt(g H), 1/2 rho g h^2, the weight)
-# The conservative gradient's pressure bounds are 3%: over runs whose round-off differed (another
-# solver, write interval or particle order) its medians read L2 0.9-2.0% (18 runs) and the probes
-# 0.8-2.0% (7 runs).
+# The pressure L2 bound of the default (conservative) gradient, 1.5% of rho g H at every write
+# time, is the still water's target of a smooth pressure; the corrected gradient keeps p = 0 on
+# the top layer, half a spacing below the surface (rho g dx/2 = 1.25% of rho g H here): 2%.
+# The probes' bounds, on medians, stay 3% and 2%.
 waves = 0.03 if gradient == "conservative" else 0.02
-measures = [("pressure L2", l2, waves, "relative"), ("surface drift", drift, 0.5, "dx"),
+measures = [("pressure L2", l2, 0.015 if gradient == "conservative" else 0.02, "relative"), ("surface drift", drift, 0.5, "dx"),
             ("velocity", speed, 0.01 if gradient == "corrected" else 0.05, "relative"),
             ("gauges", np.max(np.abs(gauges - H)) / dx, 0.5, "dx"), ("probes", probe_error, waves, "relative"),
             ("side-wall force", abs(wall_force), 0.05 if gradient == "conservative" else 0.10, "relative"),

@@ -32,6 +32,33 @@ void IsphSolver<Dim>::pressuresFromSolution()
         p[i] = row_[i] >= 0 ? pressure_[row_[i]] : isImposed(i) && surface[i] == 0 ? imposed_->pressure[i] : 0.0;
     liftPinnedClusters();
     for (std::size_t i = 0; i < nf; ++i) p[i] = std::max(p[i], 0.0);
+    measurePressureNoise();
+}
+
+template<int Dim>
+void IsphSolver<Dim>::measurePressureNoise()
+{
+    // p_i minus the kernel (Shepard) average of p over i and its water neighbours: a smooth field
+    // gives the average's O(h^2) curvature error (about 1e-4 rho g H in still water), a jumping
+    // particle its jump. Written as the field pressureNoise, to find where noise comes from.
+    const auto& p = *f_.p;
+    auto& noise = *f_.pressureNoise;
+    const std::size_t nf = fluid_.size();
+    const double W0 = supportPairs_.nParticles() ? withKernel<Dim>(settings_.kernel.kernel, h_, [](const auto& k) { return k.W(0); }) : 0;
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < long(nf); ++li)
+    {
+        const std::size_t i = std::size_t(li);
+        double sum = volume_[i] * W0 * p[i], weight = volume_[i] * W0;
+        for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
+        {
+            const unsigned j = supportPairs_.neighbours[q];
+            if (j >= nf) continue;
+            sum += volume_[j] * supportPairs_.W[q] * p[j];
+            weight += volume_[j] * supportPairs_.W[q];
+        }
+        noise[i] = p[i] - sum / weight;
+    }
 }
 
 template<int Dim>

@@ -23,6 +23,19 @@ double latticeNumberDensity(const Kernel& kernel, double dx, double support)
     forEachLatticeOffset<Dim>(dx, support, [&](const Vector<Dim>& r) { n += kernel.W(r.norm()); });
     return n;
 }
+// The diagonal of the Laplacian's row on an undisturbed lattice, sum 2 V |dW/dr| r / (r^2 + eta^2)
+// times the normalisation `scale`: the weight of a full support.
+template<int Dim, class Kernel>
+double latticeDiagonal(const Kernel& kernel, double dx, double support, double eta2, double scale)
+{
+    const double V = std::pow(dx, Dim);
+    double sum = 0;
+    forEachLatticeOffset<Dim>(dx, support, [&](const Vector<Dim>& r) {
+        const double rn = r.norm();
+        if (rn > 0 && rn < support) sum -= scale * 2 * V * kernel.dWdr(rn) * rn / (rn * rn + eta2);
+    });
+    return sum;
+}
 // Morris' Laplacian sum 2V (f_i - f_j) r.gradW/(r^2 + eta^2) applied to |x|^2 on an undisturbed
 // lattice, divided into the exact 2 Dim: the factor that makes the operator exact there (at
 // h = 1.3 dx it is about 4% too weak otherwise; measured as a 4.5% fast Poiseuille flow).
@@ -52,6 +65,7 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
         if (!fluid.hasField(f)) throw FatalError("water set '" + fluid.name() + "' has no field '" + f + "' (made by createParticles?)");
     fluid.template addField<scalar>("rho", settings.rho0);
     fluid.template addField<scalar>("freeSurface");
+    fluid.template addField<scalar>("pressureNoise");
     // The lattice volume V0 (it sets dx and h): the set's spacing if it knows it (createParticles
     // records it); otherwise each particle stands for V = m / (eps rho0), V0 where it was made
     // (setPorosity gives the water made inside a porous zone the mass eps rho0 V0), and V0 is the
@@ -79,6 +93,10 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     laplacianScale_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) {
         return laplacianNormalisation<Dim>(k, dx_, support_, eta2_);
     });
+    latticeDiagonal_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) {
+        return latticeDiagonal<Dim>(k, dx_, support_, eta2_, laplacianScale_);
+    });
+    hardSurface_ = settings.pressureGradient == PressureGradient::corrected;
     shiftW0_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) { return k.W(dx_); });
 }
 
@@ -220,7 +238,8 @@ void IsphSolver<Dim>::beginStep(double dt)
     if (imposed_ && (imposed_->imposed.size() != nf || imposed_->velocity.size() != nf || imposed_->pressure.size() != nf))
         throw FatalError("the imposed water (an inlet's buffer) is not sized like water set '" + fluid_.name() + "'");
     f_ = {&fluid_.position(), &fluid_.template field<Vector<Dim>>("U"), &fluid_.template field<scalar>("p"),
-          &fluid_.template field<scalar>("rho"), &fluid_.template field<scalar>("freeSurface"), &fluid_.template field<scalar>("mass")};
+          &fluid_.template field<scalar>("rho"), &fluid_.template field<scalar>("freeSurface"), &fluid_.template field<scalar>("mass"),
+          &fluid_.template field<scalar>("pressureNoise")};
     for (WaterTerm<Dim>* term : terms_) term->update(fluid_);
     collectTerms();
     setVolumes();

@@ -10,7 +10,9 @@
 //                 a fixed porous medium, or the porosity from moving grains, whose drag
 //                 arrives as an acceleration); without terms the step is the clear-water one
 //                 bit for bit
-//  2. free surface: apparent density below freeSurfaceThreshold * eps rho0 -> Dirichlet p = 0
+//  2. free surface: apparent density below freeSurfaceThreshold * eps rho0; the free surface's
+//                 Dirichlet condition p = 0 on the part of each particle's support it cuts away
+//                 (FreeSurface.C; with the corrected gradient p = 0 on those particles)
 //  3. pressure    lap p / rho0 = div u* / dt + alpha (1 - rho*/(eps rho0)) / dt^2  (alpha: densityRelaxation)
 //                 (porous zones: div(eps kappa grad p) / rho0 = div(eps u*) / dt + eps alpha (...),
 //                 kappa = 1 / (c_r D): the water's continuity div(eps u) = -d eps/dt, so that water
@@ -160,6 +162,7 @@ private:
         std::vector<scalar>* rho;
         std::vector<scalar>* surface;
         const std::vector<scalar>* mass;
+        std::vector<scalar>* pressureNoise;
     };
     // The terms' contributions to this step, combined (null: absent).
     struct TermInput
@@ -177,6 +180,7 @@ private:
     void fillPressureRow(std::size_t i, double dt, std::vector<std::pair<int, double>>& row);
     void refuseNonFiniteSource(double dt) const;
     void pressuresFromSolution();
+    void measurePressureNoise();
     void liftPinnedClusters();
     void updateWaveSpeed();
     void refuseNonFiniteState(double dt);
@@ -185,6 +189,8 @@ private:
     [[noreturn]] void stopNonFinite(const std::vector<std::size_t>& bad, const std::string& what, double dt,
                                     const std::vector<Vector<Dim>>& positions) const;
     void pinFloatingClusters(std::vector<scalar>& surface);
+    void weighMissingSupport();
+    double densityError(std::size_t i) const;
     Domain<Dim> searchDomain() const;
     void buildSearchCells();  // all_ = water then walls at their positions, binned into cells_
     void refuseCoincidentWater();  // stops with the first pair of water particles at one point
@@ -233,7 +239,14 @@ private:
     std::vector<double> densityRatio_;     // apparent density / its target (number density / n0 in clear water)
     std::vector<double> volume_;           // m / (eps rho0) of each water particle
     std::vector<long> row_, nearestWall_;  // row_: the pressure row of each water particle (-1: free surface)
-    std::vector<int> cluster_;    // water cluster of each particle (-1: free surface)
+    std::vector<int> cluster_;    // water cluster of each particle (-1: no pressure row)
+    // The free surface: p = 0 on the particles flagged (hardSurface_, the corrected gradient's)
+    // or on the support each row misses, with the Laplacian weight missingSupport_ of it; a
+    // full lattice support's weight is latticeDiagonal_.
+    bool hardSurface_ = false;
+    double latticeDiagonal_ = 0;
+    std::vector<double> missingSupport_;
+    std::vector<char> givenZero_;  // per particle: p = 0 given (a hard surface, a pinned particle)
     std::vector<char> pinned_;     // per cluster: touches no free surface, one particle pinned
     ConcurrentUnionFind clusters_;
     std::vector<char> touchesSurface_;       // per particle: a neighbour holds a given pressure

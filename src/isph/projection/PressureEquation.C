@@ -1,9 +1,9 @@
-// The ISPH step's detectFreeSurface, assemblePressure and solvePressure (IsphSolver.H): the free
-// surface at the predicted positions, the pressure equation mixing the divergence-free and
-// density-invariance conditions,
+// The ISPH step's assemblePressure and solvePressure (IsphSolver.H): the pressure equation mixing
+// the divergence-free and density-invariance conditions,
 //     lap p / rho0 = div u* / dt + alpha (1 - rho* / (eps rho0)) / dt^2,
 // (porous zones: div(eps kappa grad p) / rho0 = (div(eps u*) + d eps/dt) / dt + eps alpha (...)),
-// walls as its Neumann condition through ghost pressures, and its solution.
+// walls as its Neumann condition through ghost pressures, the free surface as the Dirichlet
+// condition of the support it misses (FreeSurface.C), and its solution.
 
 #include "IsphSolver.H"
 #include "error/FatalError.H"
@@ -32,91 +32,6 @@ void sortByColumn(std::vector<std::pair<int, double>>& row)
 }  // namespace
 
 template<int Dim>
-void IsphSolver<Dim>::detectFreeSurface()
-{
-    withKernel<Dim>(settings_.kernel.kernel, h_, [&](const auto& kernel) { densityAtPrediction(kernel); });
-    auto& surface = *f_.surface;
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < long(fluid_.size()); ++li)
-    {
-        const std::size_t i = std::size_t(li);
-        densityRatio_[i] /= n0_;
-        surface[i] = densityRatio_[i] < settings_.freeSurfaceThreshold ? 1.0 : 0.0;
-    }
-    pinFloatingClusters(surface);
-}
-
-template<int Dim>
-template<class Kernel>
-void IsphSolver<Dim>::densityAtPrediction(const Kernel& kernel)
-{
-    // The apparent density over its target eps_i rho0 (unnormalised), summed while the support
-    // pairs at x* are cached for the sweeps that follow. Porous zones: water neighbours weighted
-    // by the water volume they carry relative to a lattice cell of i's medium, walls as if filled
-    // with that medium (weights exactly 1 in clear water).
-    const std::size_t nf = fluid_.size();
-    const double V = volume0_;
-    const bool porousWater = porous();
-    const double* eps = porousWater ? in_.porous->porosity->data() : nullptr;
-    densityRatio_.resize(nf);
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < long(nf); ++li)
-        densityRatio_[std::size_t(li)] = (porousWater ? volume_[std::size_t(li)] / V : 1.0) * kernel.W(0);
-    buildSupportPairs(pairs_, all_, cells_.domain(), kernel, support_, supportPairs_, [&](std::size_t i, unsigned j, double W) {
-        const double weight = porousWater && j < nf ? eps[j] * volume_[j] / (eps[i] * V) : 1.0;
-        densityRatio_[i] += weight * W;
-    });
-}
-
-template<int Dim>
-void IsphSolver<Dim>::pinFloatingClusters(std::vector<scalar>& surface)
-{
-    // Water connected (within the kernel support) to no free-surface particle has its pressure
-    // defined only up to a constant: a closed or periodic box, or a lump of water resting against
-    // a wall whose particles all count as interior. The pressure matrix would be singular there,
-    // so the lowest-density particle of each such cluster gets p = 0.
-    // The clusters are the components of the interior water's pairs, united on all threads; each
-    // is numbered by its smallest member, in ascending order, whatever the thread count.
-    const std::size_t nf = fluid_.size();
-    const auto interior = [&](std::size_t i) { return surface[i] == 0 && !isImposed(i); };
-    clusters_.reset(nf);
-    touchesSurface_.assign(nf, 0);
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < long(nf); ++li)
-    {
-        const std::size_t i = std::size_t(li);
-        if (!interior(i)) continue;
-        for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
-        {
-            const unsigned j = supportPairs_.neighbours[q];
-            if (j >= nf || supportPairs_.gradFactor[q] == 0) continue;
-            if (!interior(j)) touchesSurface_[i] = 1;  // both hold a given pressure
-            else if (j > i) clusters_.unite(unsigned(i), j);
-        }
-    }
-    cluster_.assign(nf, -1);
-    pinned_.clear();
-    lowestInCluster_.clear();
-    for (std::size_t i = 0; i < nf; ++i)
-    {
-        if (!interior(i)) continue;
-        const unsigned root = clusters_.find(unsigned(i));
-        if (root == i)
-        {
-            cluster_[i] = int(pinned_.size());
-            pinned_.push_back(1);
-            lowestInCluster_.push_back(i);
-        }
-        const std::size_t c = std::size_t(cluster_[root]);  // root <= i: numbered already
-        cluster_[i] = int(c);
-        if (touchesSurface_[i]) pinned_[c] = 0;
-        if (densityRatio_[i] < densityRatio_[lowestInCluster_[c]]) lowestInCluster_[c] = i;
-    }
-    for (std::size_t c = 0; c < pinned_.size(); ++c)
-        if (pinned_[c]) surface[lowestInCluster_[c]] = 1;
-}
-
-template<int Dim>
 void IsphSolver<Dim>::assemblePressure(double dt)
 {
     numberPressureRows();
@@ -131,18 +46,21 @@ void IsphSolver<Dim>::assemblePressure(double dt)
 template<int Dim>
 void IsphSolver<Dim>::numberPressureRows()
 {
-    // Rows for the water off the free surface (p = 0 there). Tried and not kept: a row for
-    // every particle, the surface ones decoupled, so that the size stays and BoomerAMG keeps
-    // its hierarchy between steps: over the 2D gate collapse to 1 s the kept hierarchies cost
-    // more iterations than the setups they saved (pressure solve 545 s against 325 s).
+    // Rows for the water whose pressure is not given (imposed water, a pinned particle, and with
+    // the hard surface the free surface have theirs). Tried and not kept: rows kept for the
+    // particles of a hard surface, decoupled, so that the size stays and BoomerAMG keeps its
+    // hierarchy between steps: over the 2D gate collapse to 1 s the kept hierarchies cost more
+    // iterations than the setups they saved (pressure solve 545 s against 325 s).
     const std::size_t nf = fluid_.size();
     const auto& surface = *f_.surface;
     row_.assign(nf, -1);
     long rows = 0;
     nSurface_ = 0;
     for (std::size_t i = 0; i < nf; ++i)
+    {
         if (surface[i] > 0) ++nSurface_;
-        else if (!isImposed(i)) row_[i] = rows++;
+        if (!givenZero_[i] && !isImposed(i)) row_[i] = rows++;
+    }
     rhs_.setZero(rows);
     pressure_.resize(rows);
 }
@@ -218,6 +136,8 @@ void IsphSolver<Dim>::fillPressureRow(std::size_t i, double dt, std::vector<std:
         if (row_[j] >= 0) row.emplace_back(int(row_[j]), A);
         else if (isImposed(j) && surface[j] == 0) givenFlux += A * imposed_->pressure[j];  // Dirichlet p_j
     }
+    // The free surface's Dirichlet condition on the support this row misses (FreeSurface.C).
+    diagonal += (porousWater ? eps[i] * kappa_[i] : 1.0) * missingSupport_[i];
     if (diagonal <= 0) diagonal = 1;  // isolated from other water: keep the row regular
     row.emplace_back(int(ri), diagonal);
     sortByColumn(row);
@@ -229,7 +149,7 @@ void IsphSolver<Dim>::fillPressureRow(std::size_t i, double dt, std::vector<std:
     }
     // Moving grains: div(eps u) = -d eps/dt (water leaves where grains gather).
     if (in_.porosityRate) divergence += (*in_.porosityRate)[i];
-    const double source = divergence / dt + (porousWater ? eps[i] : 1.0) * settings_.densityRelaxation * (1 - densityRatio_[i]) / (dt * dt);
+    const double source = divergence / dt + (porousWater ? eps[i] : 1.0) * settings_.densityRelaxation * densityError(i) / (dt * dt);
     rhs_[ri] = -rho0 * source + wallFlux - givenFlux;
     pressure_[ri] = (*f_.p)[i];
 }
@@ -263,7 +183,6 @@ void IsphSolver<Dim>::refuseNonFiniteSource(double dt) const
 }
 
 #define SPHDEM_ISPH_MEMBERS(Dim) \
-    template void IsphSolver<Dim>::detectFreeSurface(); \
     template void IsphSolver<Dim>::assemblePressure(double); \
     template void IsphSolver<Dim>::solvePressure(double);
 SPHDEM_FOR_BOTH_DIMENSIONS(SPHDEM_ISPH_MEMBERS)

@@ -75,6 +75,14 @@ STUDIES = [
           selfConvergence=SelfConvergence("postProcessing/damBreak/front.csv", ("T", "Z"), "a"),
           notes="To t = 0.2 s (T = 3.7). The front error is over 1 <= T <= 3, unshifted and after the "
                 "best constant time shift (the experiment's gate release; see doc/isph.md)."),
+    Study("damBreakImpact", "Dam break against a far wall", "wall-probe noise and impact peak between resolutions",
+          "tests/validation/damBreakImpact",
+          spacings(particles, "spacing", [0.01, 0.0075, 0.005], ["H/30", "H/40", "H/60"]),
+          plot=("wall-probe noise", "impact peak (3 mm probe)"), quick=1,
+          notes="A column 0.6 m wide and H = 0.3 m high in a tank 1.61 m long (the geometry of Lobovsky et al. "
+                "2014), to tau = t sqrt(g/H) = 6. The noise is the standard deviation of the far-wall probes' p "
+                "about their running mean over delta tau = 0.1 for 3.5 <= tau <= 5.5; the impact peak, at the "
+                "3 mm probe, should agree between the two finer resolutions to 25%."),
     Study("poiseuille", "Plane Poiseuille flow (periodic)", "analytic: u(y) = F/(2 nu) y (L - y)", "tests/validation/poiseuille",
           spacings(particles, "spacing", [0.001, 0.00066666667, 0.0005, 0.00033333333], ["L/10", "L/15", "L/20", "L/30"],
                    lambda dx: {(particles, "regions/bottom/geometry/min"): f"(0 {-3 * dx:.8g})",
