@@ -78,7 +78,7 @@ STUDIES = [
     Study("damBreakImpact", "Dam break against a far wall", "wall-probe noise and impact peak between resolutions",
           "tests/validation/damBreakImpact",
           spacings(particles, "spacing", [0.01, 0.0075, 0.005], ["H/30", "H/40", "H/60"]),
-          plot=("wall-probe noise", "impact peak (3 mm probe)"), quick=1,
+          plot=("wall-probe noise", "impact peak (3 mm probe)"), quick=2,
           notes="A column 0.6 m wide and H = 0.3 m high in a tank 1.61 m long (the geometry of Lobovsky et al. "
                 "2014), to tau = t sqrt(g/H) = 6. The noise is the standard deviation of the far-wall probes' p "
                 "about their running mean over delta tau = 0.1 for 3.5 <= tau <= 5.5; the impact peak, at the "

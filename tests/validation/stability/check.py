@@ -10,12 +10,14 @@ blow-up, so a crash or a NaN fails here) with every speed below a bound:
     the pressure gradient can only take energy out: doc/isph.md; measured -91%, the water stops
     against the far wall);
   - singleParticle: 1.5 x the free-fall speed from its 0.2 m, and at rest on the floor at the end;
+  - lowPorosity (the column onto a dry bed of porosity 0.1): the columns' bound (it blew up at the
+    bed's face, and the energy guard stopped it, while the free surface was p = 0 on the flagged
+    particles; measured 3.3 m/s now);
 The viscous column (nu = 1e-2, Re ~ 10) must be slower than the inviscid one, and the large-step
 run must report that it reduced the step.
 Stopping variants: exit status non-zero and one clear message naming what is wrong: coincident
 (the two particle ids at one point, and the overlapping regions as the likely cause), emptyWater
-(the empty set), lowPorosity (the energy guard: the water's energy rose; and every time written
-before the stop below the columns' speed bound, so that nothing absurd is left on disk)."""
+(the empty set). (The energy guard's stop is testEnergyGuard's.)"""
 import os
 import sys
 from pathlib import Path
@@ -29,7 +31,7 @@ root = Path(sys.argv[1])
 g, H = 9.81, 0.4572
 column = 3 * np.sqrt(2 * g * H)
 bounds = {"impact": column, "viscous": column, "largeStep": column, "inviscid": column,
-          "wallImpact": 40.0, "noGravity": 3.0, "singleParticle": 1.5 * np.sqrt(2 * g * 0.2)}
+          "wallImpact": 40.0, "noGravity": 3.0, "singleParticle": 1.5 * np.sqrt(2 * g * 0.2), "lowPorosity": column}
 ends = {"wallImpact": 0.05}
 failures, peak = [], {}
 
@@ -59,8 +61,7 @@ for variant, bound in bounds.items():
 if not peak["viscous"] < peak["impact"]: failures.append("the viscous column is not slower")
 if "exceeds the stable step" not in (root / "largeStep" / "log.isphDem").read_text(): failures.append("no warning about the step")
 
-expected = {"coincident": ["at the same point", "overlapping fluid regions"], "emptyWater": ["water", "empty"],
-            "lowPorosity": ["mechanical energy rose", "the flow is unstable"]}
+expected = {"coincident": ["at the same point", "overlapping fluid regions"], "emptyWater": ["water", "empty"]}
 for variant, words in expected.items():
     status = int((root / variant / "exitStatus").read_text())
     logs = "".join(p.read_text() for p in sorted((root / variant).glob("log.*")))
@@ -69,9 +70,4 @@ for variant, words in expected.items():
     print(f"{variant:14s}: exit status {status}: {message}")
     if status == 0: failures.append(f"{variant} did not stop")
     if len(fatal) != 1 or not all(w in message for w in words): failures.append(f"{variant}: no single clear message")
-    if variant == "lowPorosity":
-        steps = list(sphdemPost.series(root / variant, "water"))
-        written = max(np.max(np.linalg.norm(d["U"], axis=1)) for _, d in steps)
-        print(f"{'':14s}  the times written reach t = {steps[-1][0]:g} s, largest speed {written:.3f} m/s (bound {column:.2f})")
-        if not written < column: failures.append(f"lowPorosity wrote speeds of {written:.2f} m/s before stopping")
 sys.exit("stability bounds broken: " + "; ".join(failures) if failures else 0)
