@@ -82,6 +82,21 @@ IsphSettings<2> floorSettings(int n, int m)
     return s;
 }
 
+// Still water n wide and m deep on the floor, its pressure equation assembled.
+struct StillWaterOnAFloor
+{
+    static constexpr int n = 12, m = 16;
+    ParticleSet<2> water = latticeWater(n, m, dx, rho);
+    const ParticleSet<2> walls = floorOf(n);
+    PhaseTimers timers;
+    IsphSolver<2> solver{water, &walls, floorSettings(n, m), tightPcg(), timers};
+    StillWaterOnAFloor()
+    {
+        toFreeSurface(solver);
+        solver.assemblePressure(dt);
+    }
+};
+
 }  // namespace
 
 // Uniform motion on a periodic lattice: the viscous sum of equal velocities is exactly zero, so
@@ -132,19 +147,16 @@ TEST(IsphStages, PredictorResistanceIsPointImplicit)
 // exact: they miss the support beyond the surface; the next test solves them.)
 TEST(IsphStages, StillWaterOnAFloorIsHydrostatic)
 {
-    const int n = 12, m = 16;
-    ParticleSet<2> water = latticeWater(n, m, dx, rho);
-    const ParticleSet<2> walls = floorOf(n);
-    PhaseTimers timers;
-    IsphSolver<2> solver(water, &walls, floorSettings(n, m), tightPcg(), timers);
-    toFreeSurface(solver);
-    solver.assemblePressure(dt);
+    StillWaterOnAFloor still;
+    ParticleSet<2>& water = still.water;
+    IsphSolver<2>& solver = still.solver;
+    const int n = StillWaterOnAFloor::n, m = StillWaterOnAFloor::m;
     const auto& surface = water.field<scalar>("freeSurface");
     double ys = 0;
     for (std::size_t i = 0; i < water.size(); ++i)
         if (surface[i] > 0) ys = std::max(ys, water.position()[i].y());
     for (std::size_t i = 0; i < water.size(); ++i)
-        if (surface[i] > 0) ASSERT_NEAR(water.position()[i].y(), ys, 1e-12) << "only the top layer is free surface";
+        if (surface[i] > 0) { ASSERT_NEAR(water.position()[i].y(), ys, 1e-12) << "only the top layer is free surface"; }
     Eigen::VectorXd p(solver.pressureMatrix().rows());
     for (std::size_t i = 0; i < water.size(); ++i)
         if (solver.pressureRow(i) >= 0) p[solver.pressureRow(i)] = rho * -g.y() * (ys - water.position()[i].y());
@@ -170,13 +182,10 @@ TEST(IsphStages, StillWaterOnAFloorIsHydrostatic)
 // 0.4 rho g dx (a hard zero fails it).
 TEST(IsphStages, StillWaterPressureIsThatOfItsDepth)
 {
-    const int n = 12, m = 16;
-    ParticleSet<2> water = latticeWater(n, m, dx, rho);
-    const ParticleSet<2> walls = floorOf(n);
-    PhaseTimers timers;
-    IsphSolver<2> solver(water, &walls, floorSettings(n, m), tightPcg(), timers);
-    toFreeSurface(solver);
-    solver.assemblePressure(dt);
+    StillWaterOnAFloor still;
+    ParticleSet<2>& water = still.water;
+    IsphSolver<2>& solver = still.solver;
+    const int m = StillWaterOnAFloor::m;
     solver.solvePressure(dt);
     solver.correct(dt);
     ASSERT_EQ(solver.nPressureRows(), water.size()) << "every particle has a pressure row";
@@ -186,7 +195,7 @@ TEST(IsphStages, StillWaterPressureIsThatOfItsDepth)
     {
         const double y = water.position()[i].y() + dt * dt * g.y(), p = water.field<scalar>("p")[i];
         worst = std::max(worst, std::abs(p - rhoG * (ys + 0.5 * dx - y)));
-        if (y > ys - 0.5 * dx) EXPECT_GT(p, 0.4 * rhoG * dx) << "top layer at x = " << water.position()[i].x() / dx << " dx";
+        if (y > ys - 0.5 * dx) { EXPECT_GT(p, 0.4 * rhoG * dx) << "top layer at x = " << water.position()[i].x() / dx << " dx"; }
     }
     EXPECT_LT(worst, 0.2 * rhoG * dx);
 }
