@@ -38,9 +38,10 @@ void IsphSolver<Dim>::pressuresFromSolution()
 template<int Dim>
 void IsphSolver<Dim>::measurePressureNoise()
 {
-    // p_i minus the kernel (Shepard) average of p over i and its water neighbours: a smooth field
-    // gives the average's O(h^2) curvature error (about 1e-4 rho g H in still water), a jumping
-    // particle its jump. Written as the field pressureNoise, to find where noise comes from.
+    // p_i minus the kernel (Shepard) average of p over i and its water neighbours: zero for a
+    // linear field on a full lattice support, the gradient times the average's offset (about
+    // 0.6 dx) where a surface or a wall cuts the support, and a jumping particle's jump. Written
+    // as the field pressureNoise, to find where noise comes from.
     const auto& p = *f_.p;
     auto& noise = *f_.pressureNoise;
     const std::size_t nf = fluid_.size();

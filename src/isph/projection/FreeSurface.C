@@ -9,8 +9,8 @@
 // imposed on the particles flagged as free surface (a dam break against a far wall, 10 mm; the
 // still tank): a flag is binary, and water at a cavity or in a gap at a wall crosses the threshold
 // back and forth, so its pressure jumped between 0 and its neighbours' every step and took a
-// region of the water with it (wall-probe jumps of 2.7 rho g H between two samples, 0.47 now;
-// still-tank pressure errors of up to 38% of rho g H at single times, 1.04% now). And the surface
+// region of the water with it (wall-probe jumps of 2.7 rho g H between two samples, 0.32 now;
+// still-tank pressure errors of up to 38% of rho g H at single times, at most 1.49% now). And the surface
 // particle's own pressure is now that of its depth, not zero half a spacing below the surface.
 // With the corrected gradient the particles flagged as free surface keep p = 0 (measured: the
 // corrected gradient with this condition lets the still tank's top corner gain energy and stop).
