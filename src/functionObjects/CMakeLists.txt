@@ -8,6 +8,7 @@ sphdem_library(functionObjects
         forces/Forces.C
         front/Front.C
         grainStatistics/GrainStatistics.C
+        porosityStatistics/PorosityStatistics.C
     DEPENDS
         particles
 )

@@ -9,7 +9,7 @@
 // columns, then one line per measurement, flushed as written (a killed run keeps every line
 // before). A restart writes into a new <startTime> folder, so nothing written before is touched.
 // Types (see FunctionObject<Dim>::names; each adds itself to Table in its own file): probes,
-// waterLevel, forces, front, grainStatistics.
+// waterLevel, forces, front, grainStatistics, porosityStatistics.
 //   writeControl  timeStep           every writeInterval steps (the default, interval 1)
 //                 writeTime          with the fields (controlDict's writeControl)
 //                 runTime            every writeInterval seconds of simulated time, at the first
@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ struct RunState
     double spacing = 0;                              // the water's lattice spacing [m]
     double rho = 1000;                               // the water's reference density [kg/m^3]
     Vector<Dim> gravity = Vector<Dim>::Zero();
+    // The coupling's porosity floor (couplingProperties minPorosity) where the grains set the
+    // water's porosity; nan otherwise.
+    double porosityFloor = std::numeric_limits<double>::quiet_NaN();
     // The water's force on each wall particle (the joined walls) at this step [N; 2D N/m]; the
     // solver evaluates it once per step, however many forces objects ask.
     struct WallForces

@@ -1,6 +1,6 @@
 // The function objects on small cases with known answers: a probe in hydrostatic water reads
 // rho g (H - y), a gauge the water's depth (spray above it aside), front the farthest bin that
-// holds enough particles, grainStatistics the sums by hand; writeControl decides which steps
+// holds enough particles, grainStatistics and porosityStatistics the sums by hand; writeControl decides which steps
 // write; the files have OpenFOAM's place and a header naming the columns; bad entries are
 // refused naming the file, the entry and the valid choices. (The forces on a tank's walls come
 // from a whole ISPH run: tutorials/hydrostaticTank checks them against 1/2 rho g H^2.)
@@ -235,6 +235,34 @@ TEST(FunctionObjects, GrainStatisticsByHand)
     for (std::size_t k = 1; k < expected.size(); ++k) EXPECT_NEAR(rows[0][k], expected[k], 1e-8 * std::abs(expected[k])) << k;  // 9 digits written
 }
 
+// Four water particles, eps 1, 0.5, 0.35 and 0.35 (masses scaled by eps as the coupling does),
+// with the floor 0.35: min 0.35, three porous with mean 0.4, two at the floor holding 0.7 of the
+// 2.2 units of mass; with no floor (clear water, a fixed medium) the floor's columns read nan.
+TEST(FunctionObjects, PorosityStatisticsCountTheWaterAtTheFloor)
+{
+    const auto dir = scratchDirectory("porosityStatistics");
+    ParticleSet<2> w("water", ParticleKind::fluid);
+    auto& m = w.addField<scalar>("mass");
+    auto& eps = w.addField<scalar>("porosity");
+    w.append(4);
+    eps = {1, 0.5, 0.35, 0.35};
+    m = {1, 0.5, 0.35, 0.35};
+    PhaseTimers timers;
+    auto list = functions("porosity { type porosityStatistics; }", dir, timers);
+    RunState<2> s = stateOf(&w, {});
+    s.porosityFloor = 0.35;
+    list.execute(s);
+    s.porosityFloor = std::nan(""), s.timeIndex = 1, s.time = 1;
+    list.execute(s);
+    const auto rows = readDat(dir / "postProcessing" / "porosity" / "0" / "porosity.dat");
+    ASSERT_EQ(rows.size(), 2u);
+    const std::vector<double> expected{0, 0.35, 3, 0.4, 2, 0.7 / 2.2};
+    ASSERT_EQ(rows[0].size(), expected.size());
+    for (std::size_t k = 1; k < expected.size(); ++k) EXPECT_NEAR(rows[0][k], expected[k], 1e-8 * expected[k]) << k;  // 9 digits written
+    EXPECT_TRUE(std::isnan(rows[1][4]) && std::isnan(rows[1][5]));
+    EXPECT_NEAR(rows[1][1], 0.35, 1e-9);
+}
+
 // timeStep every 3 steps writes steps 3 and 6 of 1..7; runTime every 0.1 s, stepping 0.03 s,
 // writes the first step and then the first step past each tenth (0.03, 0.12, 0.21); onEnd the
 // last step only; writeTime where the fields are written.
@@ -281,7 +309,7 @@ TEST(FunctionObjects, BadEntriesAreRefused)
     const std::string unknownType = errorOf([&] { functions("f { type probe; }", dir, timers); });
     EXPECT_NE(unknownType.find("system/controlDict"), std::string::npos) << unknownType;
     EXPECT_NE(unknownType.find("did you mean 'probes'"), std::string::npos) << unknownType;
-    EXPECT_NE(unknownType.find("(forces front grainStatistics probes waterLevel)"), std::string::npos) << unknownType;
+    EXPECT_NE(unknownType.find("(forces front grainStatistics porosityStatistics probes waterLevel)"), std::string::npos) << unknownType;
     const std::string field = errorOf([&] { functions("f { type probes; fields (p T); probeLocations ((0 0)); }", dir, timers); });
     EXPECT_NE(field.find("functions.f.fields"), std::string::npos) << field;
     EXPECT_NE(field.find("(U p porosity)"), std::string::npos) << field;
@@ -324,7 +352,7 @@ TEST(FunctionObjects, WallsCountAsFilledSpaceInTheSampler)
 // answered with that table.
 TEST(FunctionObjects, TypesAreTheRegisteredTable)
 {
-    const std::vector<std::string> types{"forces", "front", "grainStatistics", "probes", "waterLevel"};
+    const std::vector<std::string> types{"forces", "front", "grainStatistics", "porosityStatistics", "probes", "waterLevel"};
     EXPECT_EQ(FunctionObject<2>::Table::names(), types);
     EXPECT_EQ(FunctionObject<3>::Table::names(), types);
     EXPECT_EQ(FunctionObject<2>::names(), types);

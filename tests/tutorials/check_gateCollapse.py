@@ -23,7 +23,7 @@ def check(case, name, end, n_beads, documented):
     """documented: the README's water and bead fronts [m] at t = end."""
     rows = np.loadtxt(case / "postProcessing" / "gateCollapse" / "fronts_base.csv", delimiter=",", comments="#", skiprows=2)
     failures = []
-    t, water, beads, above, airborne = rows.T
+    t, water, beads, above, airborne, at_floor = rows.T
     if t[-1] < end - 1e-9:
         failures.append(f"the run ended at {t[-1]} s, before {end} s")
     n = len(sphdemPost.latest(case, "beads")[1]["position"])
@@ -36,7 +36,8 @@ def check(case, name, end, n_beads, documented):
         if abs(value / documented[phase] - 1) > 0.10:
             failures.append(f"{phase} front at {end} s {value:.3f} m, documented {documented[phase]} m (bound 10%)")
     print(f"{name} at {end} s: water front {at['water']:.3f} m, bead front {at['beads']:.3f} m, "
-          f"beads above the water max {int(above.max())}, airborne max {int(airborne.max())}")
+          f"beads above the water max {int(above.max())}, airborne max {int(airborne.max())}, "
+          f"water at the porosity floor max {100 * at_floor.max():.2f}% of its mass")
     if failures:
         print("FAILED:\n  " + "\n  ".join(failures))
         sys.exit(1)

@@ -1,7 +1,8 @@
 """Gate collapse (Sun, Sakai & Yamada 2013): from the VTK series of every run of a case (the
 case itself, and fine/ if Allrun made it; 2D, or 3D with y up, gateCollapse3D), writes
 postProcessing/gateCollapse/
-    fronts_<run>.csv     t, water front, bead front [m], beads above the water, airborne ones
+    fronts_<run>.csv     t, water front, bead front [m], beads above the water, airborne ones,
+                         the share of the water's mass at the porosity floor
     fronts.png           both fronts against t for every run
     snapshot_<t>.png     water (blue) and beads (brown) at t = 0.1, 0.2, 0.3, 0.5, 1.0 s
     convergence.csv      per run: spacing, particles, grains, steps and wall time of the whole
@@ -77,7 +78,7 @@ def analyse(case_dir):
     water = list(sphdemPost.series(case_dir, "water"))
     beads = dict(sphdemPost.series(case_dir, "beads"))
     # The fronts as the solver's front function objects measured them at the write times.
-    fronts = {name: sphdemPost.function_object(case_dir, name) for name in ("waterFront", "beadFront")}
+    fronts = {name: sphdemPost.function_object(case_dir, name) for name in ("waterFront", "beadFront", "porosity")}
     rows, frames = [], {}
     for t, w in water:
         b = beads[min(beads, key=lambda s: abs(s - t))]
@@ -86,7 +87,8 @@ def analyse(case_dir):
         at = {name: np.flatnonzero(np.abs(f["Time"] - t) < 1e-9) for name, f in fronts.items()}
         if any(len(k) == 0 for k in at.values()):
             continue  # the start time: no step taken, nothing measured
-        rows.append((t, fronts["waterFront"]["front"][at["waterFront"][0]], fronts["beadFront"]["front"][at["beadFront"][0]], n_above, n_airborne))
+        rows.append((t, fronts["waterFront"]["front"][at["waterFront"][0]], fronts["beadFront"]["front"][at["beadFront"][0]], n_above, n_airborne,
+                     fronts["porosity"]["atFloorMassFraction"][at["porosity"][0]]))
         for ts in snapshot_times:
             if abs(t - ts) < 1e-6:
                 frames[ts] = (w["position"], b["position"])
@@ -99,8 +101,8 @@ results = {}
 for name, case_dir in runs:
     dx, rows, frames, n_water, n_beads = analyse(case_dir)
     results[name] = (dx, rows, frames, n_water, n_beads, *run_cost(case_dir))
-    sphdemPost.write_csv(out / f"fronts_{name}.csv", "t,waterFront,beadFront,beadsAboveWater,airborneAboveWater",
-                         [rows[:, i] for i in range(5)],
+    sphdemPost.write_csv(out / f"fronts_{name}.csv", "t,waterFront,beadFront,beadsAboveWater,airborneAboveWater,waterAtPorosityFloor",
+                         [rows[:, i] for i in range(6)],
                          f"sphdem gateCollapse, water spacing {dx} m: fronts [m] (bins of 2 spacings / 2 d with >= 3 particles)")
 
 fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -135,14 +137,15 @@ for name, (run_dx, run_rows, _frames, n_water, n_beads, steps, wall) in results.
     print(f"{name}: spacing {1e3 * run_dx:g} mm, {n_water} water, {n_beads} beads, {steps} steps and {wall:.0f} s wall "
           f"to {run_rows[-1, 0]:g} s; up to {common:g} s the largest front differences to the finest run: water "
           f"{1e3 * dw:.1f} mm, beads {1e3 * db:.1f} mm; beads above the water: max {int(run_rows[:, 3].max())}, "
-          f"airborne max {int(run_rows[:, 4].max())}")
+          f"airborne max {int(run_rows[:, 4].max())}; water at the porosity floor: max {100 * run_rows[:, 5].max():.2f}% of its mass")
 sphdemPost.write_csv(out / "convergence.csv", "spacing,water,beads,steps,wallTime,waterFrontDiff,beadFrontDiff",
                      [np.array(c) for c in zip(*table)], "sphdem gateCollapse: cost and front differences [m] to the finest run")
 sphdemPost.record(case, "airborne beads above the water", rows[:, 4].max() / results["base"][4], 0.01, "relative")
 sphdemPost.record(case, "beads above the water", rows[:, 3].max() / results["base"][4], None, "relative")
-print("base run: t [s]   water front [m]   bead front [m]   beads above water   airborne")
+sphdemPost.record(case, "water at the porosity floor", rows[:, 5].max(), None, "relative")
+print("base run: t [s]   water front [m]   bead front [m]   beads above water   airborne   water at the floor [%]")
 for r in rows:
-    print(f"{r[0]:5.2f}   {r[1]:15.3f}   {r[2]:14.3f}   {int(r[3]):17d}   {int(r[4]):8d}")
+    print(f"{r[0]:5.2f}   {r[1]:15.3f}   {r[2]:14.3f}   {int(r[3]):17d}   {int(r[4]):8d}   {100 * r[5]:22.2f}")
 
 if check:
     if rows[-1, 0] < 1 - 1e-6:

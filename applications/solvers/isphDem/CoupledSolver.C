@@ -193,6 +193,7 @@ void CoupledSolver<Dim>::startFunctionObjects()
         };
     }
     else if (grains_) state_.gravity = readGravity<Dim>(caseDir_);
+    if (coupling_ && coupling_->twoWay()) state_.porosityFloor = coupling_->porosityFloor();
     if (dem_)
     {
         state_.grainsOnWall = [this](const std::string& name) { return dem_->wallLoad(name); };

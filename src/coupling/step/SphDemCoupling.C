@@ -91,6 +91,7 @@ void SphDemCoupling<Dim>::advance(ParticleSet<Dim>& water, DemSolver<Dim>& dem, 
         porosity_.compute(water, grains, rho_, eps, &porosityRate_);
         porous_.porosity = &eps;
         minPorosity_ = eps.empty() ? 1.0 : *std::min_element(eps.begin(), eps.end());
+        atFloor_ = atPorosityFloor(water, settings_.minPorosity);
     }
     {
         PhaseTimers::Scope s(timers_, tExchange_);
@@ -130,7 +131,9 @@ template<int Dim>
 std::string SphDemCoupling<Dim>::stepReport() const
 {
     std::ostringstream os;
-    os << "Coupling: porosity min " << minPorosity_ << ", " << nWetted_ << " of " << nGrains_
+    os << "Coupling: porosity min " << minPorosity_;
+    if (settings_.twoWay) os << ", " << atFloor_.count << " water particles at the floor (" << 100 * atFloor_.massFraction << "% of the water)";
+    os << ", " << nWetted_ << " of " << nGrains_
        << " grains wetted, water drag rate " << dragRate_ << " 1/s";
     return os.str();
 }

@@ -17,6 +17,7 @@
 #include "CouplingSettings.H"
 #include "drag/DragModel.H"
 #include "exchange/GrainFluidExchange.H"
+#include "particleSet/PorosityFloor.H"
 #include "porosity/GrainPorosity.H"
 #include "profiling/PhaseTimers.H"
 #include "solver/DemSolver.H"
@@ -52,6 +53,7 @@ public:
     // grains next to walls count as under water.
     void setWalls(const ParticleSet<Dim>* walls, double volume) { exchange_.setWalls(walls, volume); }
     bool twoWay() const { return settings_.twoWay; }
+    double porosityFloor() const { return settings_.minPorosity; }
 
     // The water's term (valid after advance, indexed like the water; two-way only): the porosity
     // from the grains, its rate, and the drag's reaction as an acceleration. advance() brings
@@ -65,7 +67,7 @@ public:
     // The water's step limit from the explicit reaction: 1 / (fastest relaxation rate).
     double stableDeltaT() const;
     std::string summary() const;   // once, at the start
-    std::string stepReport() const;  // per step: porosity range, wetted grains, drag rate
+    std::string stepReport() const;  // per step: porosity range, water at the floor, wetted grains, drag rate
 
 private:
     CouplingSettings settings_;
@@ -80,6 +82,7 @@ private:
     std::vector<double> porosityRate_;
     PorousCoefficients<Dim> porous_;  // eps alone: the grains' drag arrives as the acceleration
     double dragRate_ = 0, minPorosity_ = 1;
+    PorosityFloorShare atFloor_;
     std::size_t nWetted_ = 0, nGrains_ = 0;
 };
 
