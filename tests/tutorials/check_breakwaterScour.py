@@ -10,7 +10,11 @@ harbour), from the tutorial's outputs. Bounds:
   into the sea; its holding the level over a longer run is validation_weirOverflow's check);
 - the water's horizontal force on the caisson over 0.1-0.5 s within 20% of the quasi-static push
   of the two levels, 407 N/m (measured -10%: the overflow draws the sea face's pressure down near
-  the crown); a force that missed a face, or counted one twice, would be off by 4% to 100%."""
+  the crown); a force that missed a face, or counted one twice, would be off by 4% to 100%;
+- that force as sampled every 0.01 s scatters by at most 10% of its mean about its running mean
+  over 0.1 s (0.1-0.5 s; issue 23's bound for a wall load read without filtering): measured 1.3%
+  here and 2.6% over the 5 s run's steady half; the pressure of flagged free-surface particles
+  set to p = 0 made single samples scatter by +-50%."""
 import os
 import sys
 from pathlib import Path
@@ -47,10 +51,11 @@ feeding = np.max(sphdemPost.open_boundaries(case)["sea"][:, 2])  # the buffer's 
 force = sphdemPost.function_object(case, "caissonForce")
 window = (force["Time"] >= 0.1) & (force["Time"] <= 0.5)
 fx = np.mean(force["pressure_x"][window] + force["viscous_x"][window])
+scatter = sphdemPost.scatter(force["Time"][window], (force["pressure_x"] + force["viscous_x"])[window], 0.1) / fx
 rho, g, sea, harbour, crown, base = 1000.0, 9.81, 0.37, 0.13, 0.32, 0.072  # tutorials/breakwaterScour
 push = 0.5 * rho * g * ((sea - base) ** 2 - (sea - crown) ** 2 - (harbour - base) ** 2)
 print(f"breakwaterScour: t = {t_end:g} s, {len(last['id'])} stones ({len(held)} fixed, moved at most {moved:.1e} m); "
-      f"sea gauge within {sea_off * 1000:.1f} mm of 0.37 m, the inlet's buffer up to {feeding:.3f} m/s; caisson Fx {fx:.1f} N/m ({100 * (fx / push - 1):+.1f}% of {push:.0f})")
+      f"sea gauge within {sea_off * 1000:.1f} mm of 0.37 m, the inlet's buffer up to {feeding:.3f} m/s; caisson Fx {fx:.1f} N/m ({100 * (fx / push - 1):+.1f}% of {push:.0f}), scattering {100 * scatter:.1f}% between samples")
 if moved > 0:
     failures.append("fixed stones moved")
 if sea_off > 0.015:
@@ -59,5 +64,7 @@ if not feeding > 0:
     failures.append("the inlet has not fed")
 if abs(fx / push - 1) > 0.2:
     failures.append("caisson force off the quasi-static push")
+if not scatter <= 0.10:
+    failures.append(f"caisson force scatters by {100 * scatter:.1f}% between samples (bound 10%)")
 if failures:
     sys.exit("FAILED: " + ", ".join(failures))

@@ -137,3 +137,14 @@ if late.sum() > 1:
           f"and outflow {mean[5]:.4f} m^2/s ({mean[5] / q_critical:.2f} of critical flow on the crown), caisson Fx {mean[6]:.0f} N/m "
           f"({100 * (mean[6] / push(mean[1], mean[2]) - 1):+.0f}% of the quasi-static push of those levels), deepest scour {1000 * mean[9]:.1f} mm on average, "
           f"{1000 * table[late, 9].max():.1f} mm at most")
+    # The water's force on the caisson as sampled (every 0.01 s, unfiltered): its scatter is the
+    # standard deviation of the samples about their running mean over 0.1 s, relative to the
+    # mean, over the same steady second half.
+    sampled = force["Time"] >= table[late, 0][0] - 1e-9
+    ts, fx = force["Time"][sampled], (force["pressure_x"] + force["viscous_x"])[sampled]
+    if ts[-1] - ts[0] > 3 * window:
+        scatter = sphdemPost.scatter(ts, fx, window) / np.mean(fx)
+        jump = np.max(np.abs(np.diff(fx))) / np.mean(fx)
+        print(f"caisson Fx (water) as sampled every {np.median(np.diff(ts)):.2g} s over the same time: scatter {100 * scatter:.1f}% of its mean "
+              f"about its running mean over {window:g} s, largest jump between two samples {100 * jump:.1f}%")
+        sphdemPost.record(case, "caisson force scatter", scatter, 0.10, "relative")

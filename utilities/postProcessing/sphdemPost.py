@@ -82,6 +82,22 @@ def open_boundaries(case, log="log.isphDem"):
     return {name: np.array(rows) for name, rows in totals.items()}
 
 
+def running_mean(t, values, width):
+    """The mean of values over [t - width/2, t + width/2] at each sample, time-weighted
+    (trapezoids), the window shortened at the ends."""
+    cumulative = np.concatenate([[0], np.cumsum(0.5 * (values[1:] + values[:-1]) * np.diff(t))])
+    lo, hi = np.clip(t - width / 2, t[0], t[-1]), np.clip(t + width / 2, t[0], t[-1])
+    return (np.interp(hi, t, cumulative) - np.interp(lo, t, cumulative)) / (hi - lo)
+
+
+def scatter(t, values, width):
+    """How a sampled signal scatters from sample to sample: the standard deviation of the samples
+    about their running mean over `width` (in t's units), over the samples at least width/2 from
+    either end (where the window is whole)."""
+    inside = (t >= t[0] + width / 2 - 1e-12) & (t <= t[-1] - width / 2 + 1e-12)
+    return float(np.std((values - running_mean(t, values, width))[inside]))
+
+
 def wall_time_per_phase(log):
     """(steps, {phase: seconds}) of a solver log: the steps it took ("Time = " lines) and its
     closing "Wall time per phase" table, "total" included."""

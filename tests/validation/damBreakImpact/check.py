@@ -30,19 +30,12 @@ heights = [0.003, 0.015, 0.03, 0.08]
 pressures = [probes[f"p({k})"] / scale for k in range(len(heights))]  # the probes' columns p(0), p(1), ...
 
 
-def running_mean(t, p, width):
-    """The mean of p over [t - width/2, t + width/2] at each sample (time-weighted: trapezoids)."""
-    cumulative = np.concatenate([[0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(t))])
-    lo, hi = np.clip(t - width / 2, t[0], t[-1]), np.clip(t + width / 2, t[0], t[-1])
-    return (np.interp(hi, t, cumulative) - np.interp(lo, t, cumulative)) / (hi - lo)
-
-
 noise = []
 for y, p in zip(heights, pressures):
     wet = np.isfinite(p)
     t, pw = tau[wet], p[wet]
     window = (t >= 3.5) & (t <= 5.5)
-    residual = pw - running_mean(t, pw, 0.1)
+    residual = pw - sphdemPost.running_mean(t, pw, 0.1)
     noise.append(np.std(residual[window]))
     jump = np.max(np.abs(np.diff(pw[(t >= 3.4) & (t <= 5.6)])))
     print(f"probe at {1000 * y:g} mm: noise {noise[-1]:.4f} rho g H, mean {np.mean(pw[window]):.3f}, "
