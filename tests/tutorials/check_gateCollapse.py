@@ -5,7 +5,11 @@ stage), from postProcessing/gateCollapse/fronts_base.csv. Bounds:
   scattered near the surface) at most 1% of the beads at any write time;
 - the fronts at the end within 10% of this resolution's documented run (README.md): a change of
   the physics that moves the collapse by more than that is a change of the documented result
-  and must be documented with it.
+  and must be documented with it;
+- the water at the porosity floor at most 3% of its mass at any write time: measured 1.1-1.4%
+  over 0.06-0.2 s (drained pores at the bead mass's face, README.md); a porosity estimate gone
+  wrong in the saturated bed (eps 0.40-0.42 there, the floor 0.35) would put a large part of the
+  bed's 79% of the water at it.
 check_gateCollapse3D.py applies the same to the 3D variant.
 """
 import os
@@ -29,6 +33,8 @@ def check(case, name, end, n_beads, documented):
     n = len(sphdemPost.latest(case, "beads")[1]["position"])
     if n != n_beads:
         failures.append(f"{n} beads at the end, not {n_beads} (lost through the walls: postProcessing/lostGrains)")
+    if not at_floor.max() <= 0.03:
+        failures.append(f"{100 * at_floor.max():.2f}% of the water at the porosity floor (bound 3%)")
     if airborne.max() > 0.01 * n_beads:
         failures.append(f"up to {int(airborne.max())} airborne beads above the water (bound 1% = {int(0.01 * n_beads)})")
     at = {"water": float(np.interp(end, t, water)), "beads": float(np.interp(end, t, beads))}
@@ -44,4 +50,4 @@ def check(case, name, end, n_beads, documented):
 
 
 if __name__ == "__main__":
-    check(Path(sys.argv[1]), "gateCollapse", 0.2, 7920, {"water": 0.390, "beads": 0.383})
+    check(Path(sys.argv[1]), "gateCollapse", 0.2, 7920, {"water": 0.408, "beads": 0.356})
