@@ -88,6 +88,14 @@ std::vector<std::vector<double>> readDat(const std::filesystem::path& file, std:
     }
     return rows;
 }
+
+// A written row against the values by hand, time (column 0) aside, to the 9 significant digits
+// the file holds.
+void expectRow(const std::vector<double>& row, const std::vector<double>& expected)
+{
+    ASSERT_EQ(row.size(), expected.size());
+    for (std::size_t k = 1; k < expected.size(); ++k) EXPECT_NEAR(row[k], expected[k], 1e-8 * std::abs(expected[k])) << "column " << k;
+}
 }  // namespace
 
 // Shepard interpolation reproduces a linear field where the lattice is symmetric about the probe
@@ -230,9 +238,7 @@ TEST(FunctionObjects, GrainStatisticsByHand)
     list.execute(s);
     const auto rows = readDat(dir / "postProcessing" / "beads" / "0" / "beads.dat");
     ASSERT_EQ(rows.size(), 1u);
-    const std::vector<double> expected{0, 2, 1, 0.5, std::sqrt(5.0), 2.5e-3, 0.25, 0.75, 0.25};
-    ASSERT_EQ(rows[0].size(), expected.size());
-    for (std::size_t k = 1; k < expected.size(); ++k) EXPECT_NEAR(rows[0][k], expected[k], 1e-8 * std::abs(expected[k])) << k;  // 9 digits written
+    expectRow(rows[0], {0, 2, 1, 0.5, std::sqrt(5.0), 2.5e-3, 0.25, 0.75, 0.25});
 }
 
 // Four water particles, eps 1, 0.5, 0.35 and 0.35 (masses scaled by eps as the coupling does),
@@ -256,9 +262,7 @@ TEST(FunctionObjects, PorosityStatisticsCountTheWaterAtTheFloor)
     list.execute(s);
     const auto rows = readDat(dir / "postProcessing" / "porosity" / "0" / "porosity.dat");
     ASSERT_EQ(rows.size(), 2u);
-    const std::vector<double> expected{0, 0.35, 3, 0.4, 2, 0.7 / 2.2};
-    ASSERT_EQ(rows[0].size(), expected.size());
-    for (std::size_t k = 1; k < expected.size(); ++k) EXPECT_NEAR(rows[0][k], expected[k], 1e-8 * expected[k]) << k;  // 9 digits written
+    expectRow(rows[0], {0, 0.35, 3, 0.4, 2, 0.7 / 2.2});
     EXPECT_TRUE(std::isnan(rows[1][4]) && std::isnan(rows[1][5]));
     EXPECT_NEAR(rows[1][1], 0.35, 1e-9);
 }
