@@ -4,9 +4,9 @@
 //     porosity { type porosityStatistics; writeControl writeTime; }
 // Columns: minPorosity; porousWater, the water particles with eps < 1; meanPorosity over those;
 // atFloor, the particles at the floor, and atFloorMassFraction, their share of the water's mass.
-// The floor is a safety net for drained pores (doc/coupling.md): water that sits at it has its
-// volume and drag set by the floor instead of the grains, so these two columns say how far a
-// run's results depend on it. Without a floor (clear water, a fixed medium of setPorosity) the two
+// Water at the floor has its volume and drag set by the floor instead of the grains (in pores the
+// water particles do not fill, doc/coupling.md), so these two columns say how far a run's results
+// depend on it. Without a floor (clear water, a fixed medium of setPorosity) the two
 // read nan; water without a porosity field reads eps = 1 throughout.
 
 #include "FunctionObject.H"
