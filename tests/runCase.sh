@@ -9,8 +9,8 @@ name=$(basename "$source")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp -r "$project/$source" "$work/$name"
-cp "$project/tutorials/RunFunctions" "$work/"
-export SPHDEM_PROJECT_DIR=$project
+# The environment a user has after sourcing etc/bashrc: the copy finds RunFunctions through it.
+. "$project/etc/bashrc"
 # A clean copy: results left in the source tree must not stand in for a run.
 (cd "$work/$name" && ./Allclean > /dev/null && ./Allrun "$@")
 check="$project/tests/tutorials/check_$name.py"

@@ -13,7 +13,6 @@ bin=$project/platforms/bin
 export SPHDEM_PROJECT_DIR=$project
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cp "$project/tutorials/RunFunctions" "$work/"
 . "$project/tests/benchmarks/BenchmarkFunctions"
 
 if [ "${1:-}" != large ]; then

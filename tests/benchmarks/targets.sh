@@ -102,7 +102,6 @@ done
 echo; echo "## 5. A coupled step: gateCollapse (3 mm, 7920 beads) to 0.03 s"
 c="$work/gate"
 cp -r "$project/tutorials/gateCollapse" "$c"
-cp "$project/tutorials/RunFunctions" "$work/"
 (cd "$c" && ./Allclean > /dev/null && "$bin/sphdemDictionary" system/controlDict -entry endTime -set 0.03 > /dev/null \
     && "$bin/sphdemDictionary" system/controlDict -entry writeInterval -set 1 > /dev/null \
     && "$bin/createParticles" > log.createParticles)

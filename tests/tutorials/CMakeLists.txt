@@ -13,3 +13,7 @@ foreach(run ${tutorialRuns})
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/runCase.sh ${PROJECT_SOURCE_DIR} tutorials/${name} ${DEBIAN_PYTHON} ${options})
     set_tests_properties(tutorial_${name} PROPERTIES LABELS tutorials)
 endforeach()
+
+# A tutorial copied out of the tree: refused without etc/bashrc, stopped by a failing step with it.
+add_test(NAME tutorial_copiedOutOfTheTree COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tutorials/testCopiedTutorial.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(tutorial_copiedOutOfTheTree PROPERTIES LABELS tutorials)

@@ -23,6 +23,10 @@ assert counts["water"] == 40 * 80, counts
 assert counts["walls"] == 3 * 326 + 2 * 3 * 160 - 2, counts
 print("damBreak particles:", counts)
 
+# The copy's Allrun (run in a scratch folder with etc/bashrc sourced) left its picture.
+png = case / "postProcessing" / "damBreak" / "damBreak.png"
+assert png.is_file() and png.stat().st_size > 10000, f"{png}: the Allrun of a copied tutorial wrote no picture"
+
 # The validation of the run itself: front within 5% after the best constant time shift for
 # 1 <= T <= 3, and the water off the free surface keeps its volume within 1%.
 import subprocess

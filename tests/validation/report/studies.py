@@ -137,7 +137,7 @@ STUDIES = [
     Study("gateCollapse", "Gate collapse with glass beads", "Sun, Sakai & Yamada (2013): self-convergence to the finest run",
           "tutorials/gateCollapse",
           spacings(particles, "spacing", [0.004, 0.003, 0.002], ["4 mm", "3 mm", "2 mm"]),
-          run=". ../RunFunctions && runApplication createParticles && runApplication isphDem && /usr/bin/python3 postProcess.py . > log.postProcess",
+          run=". \"$SPHDEM_PROJECT_DIR/tutorials/RunFunctions\" && runApplication createParticles && runApplication isphDem && /usr/bin/python3 postProcess.py . > log.postProcess",
           common={("system/controlDict", "endTime"): 0.3},
           plot=("airborne beads above the water",), quick=1,
           quickEdits={("system/controlDict", "endTime"): 0.2},

@@ -72,7 +72,6 @@ def run_one(study, resolution, work, quick):
         shutil.rmtree(work)
     work.mkdir(parents=True)
     shutil.copytree(project / study.source, case)
-    shutil.copy(project / "tutorials" / "RunFunctions", work)
     env = dict(os.environ, SPHDEM_PROJECT_DIR=str(project))
 
     def shell(command, log):

@@ -1,8 +1,7 @@
-# Sourced by the study scripts: the project paths and a scratch folder (removed at exit) that
-# holds RunFunctions, so that copies of tutorials run there as in the source tree.
+# Sourced by the study scripts: the project's environment (etc/bashrc: copies of tutorials find
+# RunFunctions through it) and a scratch folder, removed at exit.
 set -eu
 project=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
-export SPHDEM_PROJECT_DIR=$project
+. "$project/etc/bashrc"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cp "$project/tutorials/RunFunctions" "$work/"
