@@ -2,6 +2,7 @@
 
 #include "error/FatalError.H"
 #include "global/ArgList.H"
+#include "version.H"
 
 #include <gtest/gtest.h>
 
@@ -56,6 +57,15 @@ TEST(ArgList, helpListsEveryOptionAndStops)
     testing::internal::CaptureStdout();
     EXPECT_FALSE(a.parse(v.argc(), v.argv()));
     testing::internal::GetCapturedStdout();
+}
+
+TEST(ArgList, versionNamesTheProgramAndTheReleaseAndStops)
+{
+    ArgList a = makeArgs();
+    Argv v({"tool", "-version"});
+    testing::internal::CaptureStdout();
+    EXPECT_FALSE(a.parse(v.argc(), v.argv()));
+    EXPECT_EQ(testing::internal::GetCapturedStdout(), std::string("tool: sphdem ") + SPHDEM_VERSION + "\n");
 }
 
 TEST(ArgList, usageErrors)

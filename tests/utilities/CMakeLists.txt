@@ -13,3 +13,8 @@ set_tests_properties(sphdemToVTKConversion PROPERTIES LABELS utilities)
 add_test(NAME scourProfileKnownBed
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_scourProfile.py ${PROJECT_SOURCE_DIR}/utilities/postProcessing/scourProfile/scourProfile)
 set_tests_properties(scourProfileKnownBed PROPERTIES LABELS utilities)
+
+# Every installed program: -help, -version, an unknown option refused (Allwmake installs before ctest).
+add_test(NAME everyProgramHelpAndVersion
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testEveryProgram.sh ${CMAKE_INSTALL_PREFIX}/bin)
+set_tests_properties(everyProgramHelpAndVersion PROPERTIES LABELS utilities)

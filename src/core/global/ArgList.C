@@ -4,6 +4,7 @@
 #include "version.H"
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <iomanip>
 #include <iostream>
@@ -18,9 +19,14 @@ namespace sphdem
 
 ArgList::ArgList(std::string program, std::string synopsis) : program_(std::move(program)), synopsis_(std::move(synopsis))
 {
+    // The log is flushed per line, as OpenFOAM's: a run killed or crashed leaves every line it
+    // printed (block-buffered into a file it lost its last 4 kB, several steps). std::cout writes
+    // through stdout while synchronised with stdio (the default).
+    std::setvbuf(stdout, nullptr, _IOLBF, 1 << 16);
     addOption("case", "dir", "Case directory (default: the current directory)", "Standard options");
     addBoolOption("noFunctionObjects", "Do not execute function objects", "Standard options");
     addBoolOption("help", "Print this usage and exit", "Standard options");
+    addBoolOption("version", "Print the version of sphdem and exit", "Standard options");
 }
 
 void ArgList::addOption(const std::string& name, const std::string& valueName, const std::string& description,
@@ -79,6 +85,11 @@ bool ArgList::parse(int argc, char** argv)
     if (found("help"))
     {
         printUsage(std::cout);
+        return false;
+    }
+    if (found("version"))
+    {
+        std::cout << program_ << ": sphdem " << SPHDEM_VERSION << '\n';
         return false;
     }
     if (arguments_.size() != positional_.size())

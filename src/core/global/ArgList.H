@@ -1,6 +1,6 @@
 #pragma once
-// Command-line handling shared by every program: -case DIR, -help, -noFunctionObjects and the
-// program's own options. Unknown options are errors that list the valid ones.
+// Command-line handling shared by every program: -case DIR, -help, -version, -noFunctionObjects
+// and the program's own options. Unknown options are errors that list the valid ones.
 
 #include <filesystem>
 #include <iosfwd>
@@ -26,7 +26,8 @@ public:
     // Extra text printed at the end of -help (examples, notes).
     void addNote(const std::string& note) { notes_.push_back(note); }
 
-    // Returns false when the program should exit 0 (after -help); throws FatalError on bad usage.
+    // Returns false when the program should exit 0 (after -help or -version); throws FatalError on
+    // bad usage.
     bool parse(int argc, char** argv);
 
     bool found(const std::string& option) const { return values_.count(option) > 0; }

@@ -81,6 +81,10 @@ if not in_write:
 for line in kills:
     if "exit status -9" not in line and "finished first" not in line:
         fail("a SIGKILL did not kill the run: " + line)
+    # A killed run's log holds every step up to the kill (block-buffered, it lost the last 4 kB,
+    # several steps); one write may fall between its rename and its log line.
+    if int(re.search(r"not in the log (\d+)", line).group(1)) > 1:
+        fail("a killed run's log lacks times it wrote (the log must be flushed per line): " + line)
 starts = [re.search(r"latest time ([^;\s]+)", line).group(1) for line in kills]
 history = [contacts(killed / t) for t in starts if (killed / t).is_dir()]
 print("contact history at the times the continuations started from (grain pairs, wall contacts):", history)

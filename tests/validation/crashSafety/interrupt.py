@@ -29,13 +29,18 @@ def start(run):
     return subprocess.Popen(["isphDem"], cwd=run, stdout=log, stderr=subprocess.STDOUT), log
 
 
-def steps_logged(run):
+def steps_done(run):
+    """The steps taken over all runs so far. killed/ writes every step: its time directories count
+    them, so that a kill does not wait for the log (which must hold every step up to it on its
+    own); signalled/ writes every 0.01 s: its log counts them."""
+    if run.name == "killed":
+        return len(times(run)) - 1
     return (run / "log.isphDem").read_text().count("\nTime = ")
 
 
 def wait_for_steps(run, process, count):
-    """Waits until the log (over all runs so far) holds `count` steps; False if the run ended first."""
-    while steps_logged(run) < count:
+    """Waits until `count` steps are done (over all runs so far); False if the run ended first."""
+    while steps_done(run) < count:
         if process.poll() is not None:
             return False
         time.sleep(0.002)
@@ -45,10 +50,11 @@ def wait_for_steps(run, process, count):
 def interrupt(run, how, report):
     before = set(times(run))
     stale = {p.name for p in run.glob("*.tmp")}
+    logged_before = (run / "log.isphDem").stat().st_size if (run / "log.isphDem").exists() else 0
     process, log = start(run)
     # The first interruption after 30-50 steps (the bed is in contact by then), the others 10-35
     # steps apart: all of them before the end (195 steps).
-    done = steps_logged(run)
+    done = steps_done(run)
     target = done + (random.randint(30, 50) if done == 0 else random.randint(10, 35))
     hit = "finished first"
     if wait_for_steps(run, process, target):
@@ -69,8 +75,14 @@ def interrupt(run, how, report):
     log.close()
     left = sorted(p.name for p in run.glob("*.tmp"))
     written = sorted(set(times(run)) - before, key=float)
+    # The log is flushed per line, so it names every time this run wrote; only a kill between a
+    # time's rename into place and its "Writing time" line may leave one unnamed.
+    with open(run / "log.isphDem", errors="replace") as f:
+        f.seek(logged_before)
+        said = f.read()
+    unlogged = [t for t in written if f"Writing time {t}\n" not in said]
     report.write(f"{run.name} {how}: {hit}; exit status {status}; latest time {times(run)[-1] if times(run) else '-'}; "
-                 f"new times {len(written)}; left over {' '.join(left) or 'nothing'}\n")
+                 f"new times {len(written)}; not in the log {len(unlogged)}; left over {' '.join(left) or 'nothing'}\n")
     report.flush()
 
 
