@@ -13,6 +13,7 @@ sphdem_library(core
         runTimeSelection/RunTimeSelection.C
         global/ArgList.C
         time/Time.C
+        time/RunProgress.C
         profiling/PhaseTimers.C
     DEPENDS
         Eigen3::Eigen

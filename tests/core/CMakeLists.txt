@@ -1,5 +1,6 @@
 sphdem_test(testDictionary SOURCES testDictionary.C DEPENDS core LABELS core)
 sphdem_test(testTime SOURCES testTime.C DEPENDS core LABELS core)
+sphdem_test(testRunProgress SOURCES testRunProgress.C DEPENDS core LABELS core)
 sphdem_test(testArgList SOURCES testArgList.C DEPENDS core LABELS core)
 sphdem_test(testRunTimeSelection SOURCES testRunTimeSelection.C DEPENDS core LABELS core)
 # Our parser against OpenFOAM's own foamDictionary over every dictionary of openfoam-examples.

@@ -6,3 +6,6 @@ sphdem_test(testIsphRestart SOURCES testIsphRestart.C DEPENDS isph LABELS isph)
 sphdem_test(testEnergyGuard SOURCES testEnergyGuard.C DEPENDS isph LABELS isph)
 sphdem_test(testSortByCell SOURCES testSortByCell.C DEPENDS isph LABELS isph)
 sphdem_test(testIsphStages SOURCES testIsphStages.C DEPENDS isph LABELS isph)
+# The log's progress line on a real run: its ETA after 10% of the run within 30% (installed programs).
+add_test(NAME isphDemProgressEta COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/progressEta.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(isphDemProgressEta PROPERTIES LABELS isph)

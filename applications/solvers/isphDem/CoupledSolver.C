@@ -6,6 +6,7 @@
 #include "io/ParaViewState.H"
 #include "io/VTKWriter.H"
 #include "case/CaseSettings.H"
+#include "time/RunProgress.H"
 
 #include <iostream>
 #include <limits>
@@ -223,15 +224,22 @@ template<int Dim>
 void CoupledSolver<Dim>::run()
 {
     std::cout << "Starting time loop\n\n";
+    RunProgress progress(time_.progressInterval(), time_.value(), time_.timeIndex(), time_.elapsedClockTime());
     try
     {
-        while (time_.loop()) step();
+        while (time_.loop())
+        {
+            step();
+            progress.setInterval(time_.progressInterval());  // runTimeModifiable
+            progress.update(std::cout, time_.value(), time_.endTime(), time_.timeIndex(), time_.elapsedClockTime());
+        }
     }
     catch (const NonFiniteState& e)
     {
         writeOffending(e);
         throw;
     }
+    progress.finish(std::cout, time_.value(), time_.endTime(), time_.timeIndex(), time_.elapsedClockTime());
     reportEnd();
 }
 

@@ -102,7 +102,7 @@ void Time::readSettings(const Dictionary& d)
     d.warnUnknownKeys({"FoamFile", "application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "adjustTimeStep",
                        "maxCo", "maxDeltaT", "writeControl", "writeInterval", "purgeWrite", "writeFormat", "writePrecision",
                        "writeCompression", "timeFormat", "timePrecision", "runTimeModifiable", "functions", "libs",
-                       "graphFormat", "maxAlphaCo", "DebugSwitches", "InfoSwitches", "OptimisationSwitches"});
+                       "graphFormat", "maxAlphaCo", "progressInterval", "DebugSwitches", "InfoSwitches", "OptimisationSwitches"});
     endTime_ = d.get<double>("endTime");
     deltaT_ = requestedDeltaT_ = d.getChecked<double>("deltaT", positive, "a time step > 0");
     writeControl_ = selectNamedOrDefault<WriteControl>(d, "writeControl",
@@ -130,6 +130,8 @@ void Time::readSettings(const Dictionary& d)
                                                       "a precision from 1 to 17"));
     purgeWrite_ = int(d.getCheckedOrDefault<label>("purgeWrite", 0, [](label p) { return p >= 0; }, "a count >= 0"));
     runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
+    progressInterval_ = d.getCheckedOrDefault<double>("progressInterval", 5.0, [](double s) { return s >= 0; },
+                                                      "wall seconds >= 0 between progress lines");
 }
 
 std::string Time::timeName(double t) const

@@ -45,6 +45,8 @@ public:
     bool adjustTimeStep() const { return adjustTimeStep_; }
     double maxCo() const { return maxCo_; }
     double maxDeltaT() const { return maxDeltaT_; }
+    // Wall seconds between the log's progress lines (RunProgress).
+    double progressInterval() const { return progressInterval_; }
     WriteFormat writeFormat() const { return writeFormat_; }
     int writePrecision() const { return writePrecision_; }
     WriteControl writeControl() const { return writeControl_; }
@@ -101,7 +103,7 @@ private:
     StopAt stopAt_ = StopAt::endTime;
     WriteControl writeControl_ = WriteControl::timeStep;
     WriteFormat writeFormat_ = WriteFormat::ascii;
-    double startTime_ = 0, endTime_ = 0, deltaT_ = 0, deltaT0_ = 0, maxCo_ = 0.2, maxDeltaT_ = 0;
+    double startTime_ = 0, endTime_ = 0, deltaT_ = 0, deltaT0_ = 0, maxCo_ = 0.2, maxDeltaT_ = 0, progressInterval_ = 5;
     // controlDict's deltaT, and the last stable step the solver proposed: a fixed step is the
     // smaller of the two at every step.
     double requestedDeltaT_ = 0, lastStableDeltaT_ = std::numeric_limits<double>::max();
