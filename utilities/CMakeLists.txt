@@ -1,4 +1,5 @@
 add_subdirectory(miscellaneous/sphdemDictionary)
+add_subdirectory(miscellaneous/sphdemListTimes)
 add_subdirectory(preProcessing/createParticles)
 add_subdirectory(preProcessing/setPorosity)
 add_subdirectory(postProcessing/sphdemToVTK)

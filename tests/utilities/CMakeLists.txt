@@ -18,3 +18,8 @@ set_tests_properties(scourProfileKnownBed PROPERTIES LABELS utilities)
 add_test(NAME everyProgramHelpAndVersion
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testEveryProgram.sh ${CMAKE_INSTALL_PREFIX}/bin)
 set_tests_properties(everyProgramHelpAndVersion PROPERTIES LABELS utilities)
+
+# sphdemListTimes on a case of known times: order, selection, -withZero, -rm, errors.
+add_test(NAME sphdemListTimesSelection
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testSphdemListTimes.sh $<TARGET_FILE:sphdemListTimes>)
+set_tests_properties(sphdemListTimesSelection PROPERTIES LABELS utilities)

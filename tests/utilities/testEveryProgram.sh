@@ -1,6 +1,6 @@
 #!/bin/bash
-# testEveryProgram.sh <installed bin dir>: every installed program answers -help (its usage, exit
-# 0) and -version (one line "<program>: sphdem <release>", exit 0), and refuses an unknown option
+# testEveryProgram.sh <installed bin dir>: every installed program answers -help (its usage, no
+# line twice, exit 0) and -version (one line "<program>: sphdem <release>", exit 0), and refuses an unknown option
 # with a non-zero exit, as OpenFOAM's programs do.
 set -u
 bin=$1
@@ -13,6 +13,8 @@ for program in "$bin"/*; do
     count=$((count + 1))
     out=$("$program" -help 2>&1) || { echo "$name -help: exit status $?"; status=1; }
     grep -qi "usage" <<< "$out" || { echo "$name -help printed no usage"; status=1; }
+    repeated=$(grep -v '^[[:space:]]*$' <<< "$out" | sort | uniq -d | head -1)
+    [ -z "$repeated" ] || { echo "$name -help prints a line twice: '$repeated'"; status=1; }
     out=$("$program" -version 2>&1) || { echo "$name -version: exit status $?"; status=1; }
     [ "$out" = "$name: sphdem $release" ] || { echo "$name -version printed '$out', expected '$name: sphdem $release'"; status=1; }
     "$program" -noSuchOption > /dev/null 2>&1 && { echo "$name accepted -noSuchOption"; status=1; }

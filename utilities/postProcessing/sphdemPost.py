@@ -35,13 +35,20 @@ def read_vtp(path):
     return data
 
 
-def series(case, particle_set):
-    """(time, data) for every entry of VTK/<set>.pvd, in time order."""
-    vtk_dir = Path(case) / "VTK"
-    text = (vtk_dir / f"{particle_set}.pvd").read_text()
-    entries = [(float(t), f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', text)]
-    for t, f in sorted(entries):
-        yield t, read_vtp(vtk_dir / f)
+def series_entries(case, particle_set):
+    """(time, file name in VTK/) for every entry of VTK/<set>.pvd, in time order."""
+    text = (Path(case) / "VTK" / f"{particle_set}.pvd").read_text()
+    return sorted((float(t), f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', text))
+
+
+def series(case, particle_set, progress=False):
+    """(time, data) for every entry of VTK/<set>.pvd, in time order; with progress, a line
+    "reading k/N" for each time as it is read."""
+    entries = series_entries(case, particle_set)
+    for k, (t, f) in enumerate(entries, 1):
+        if progress:
+            print(f"  reading {particle_set} {k}/{len(entries)}: t = {t:g} s", flush=True)
+        yield t, read_vtp(Path(case) / "VTK" / f)
 
 
 def latest(case, particle_set):

@@ -11,6 +11,7 @@
 #include "io/VTKWriter.H"
 #include "profiling/PhaseTimers.H"
 #include "time/Time.H"
+#include "time/TimeSelector.H"
 #include "dictionary/Dictionary.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
@@ -19,7 +20,6 @@
 #include <iostream>
 #include <limits>
 #include <map>
-#include <sstream>
 
 using namespace sphdem;
 namespace fs = std::filesystem;
@@ -32,44 +32,6 @@ std::vector<std::string> words(const std::string& option, const std::string& tex
 {
     const std::string list = text.find('(') == std::string::npos ? "(" + text + ")" : text;
     return Dictionary::parse(option + " " + list + ";", "-" + option).get<std::vector<std::string>>(option);
-}
-
-// The case's time directories that -time / -latestTime select (all by default).
-std::vector<std::pair<double, std::string>> selectTimes(const ArgList& args)
-{
-    const auto all = Time::timeDirectories(args.caseDir());
-    if (all.empty()) throw FatalError(args.caseDir().string(), 0, "the case has no time directory");
-    if (args.found("latestTime")) return {all.back()};
-    if (!args.found("time")) return all;
-    std::vector<std::pair<double, double>> ranges;
-    std::string spec = args.option("time");
-    std::replace(spec.begin(), spec.end(), ',', ' ');
-    std::istringstream is(spec);
-    for (std::string item; is >> item;)
-    {
-        const auto colon = item.find(':');
-        try
-        {
-            const double lo = colon == 0 ? -std::numeric_limits<double>::max() : std::stod(item.substr(0, colon));
-            const double hi = colon == std::string::npos ? lo
-                              : colon + 1 == item.size() ? std::numeric_limits<double>::max() : std::stod(item.substr(colon + 1));
-            ranges.emplace_back(lo, hi);
-        }
-        catch (const std::exception&)
-        {
-            throw FatalError("-time '" + args.option("time") + "': expected times and ranges such as 0.1,0.5:1 (found '" + item + "')");
-        }
-    }
-    std::vector<std::pair<double, std::string>> chosen;
-    for (const auto& t : all)
-        for (const auto& [lo, hi] : ranges)
-            if (t.first >= lo - 1e-12 * std::max(1.0, std::abs(lo)) && t.first <= hi + 1e-12 * std::max(1.0, std::abs(hi)))
-            {
-                chosen.push_back(t);
-                break;
-            }
-    if (chosen.empty()) throw FatalError("-time '" + args.option("time") + "': no time directory of the case matches");
-    return chosen;
 }
 
 // The time index a solver recorded in <time>/uniform/time, or the time's position among all the
@@ -90,6 +52,7 @@ void convert(const ArgList& args, const std::vector<std::pair<double, std::strin
     std::vector<std::vector<ParticleSet<Dim>>> data;
     for (const auto& [t, name] : times)
     {
+        std::cout << "    reading " << name << " [" << data.size() + 1 << '/' << times.size() << "]\n";
         data.push_back(readTimeDirectory<Dim>(caseDir / name));
         std::vector<std::string> names, fields;
         for (const auto& s : data.back())
@@ -127,7 +90,8 @@ void convert(const ArgList& args, const std::vector<std::pair<double, std::strin
             if (it == series.end())
                 it = series.emplace(set.name(), PVDSeries(caseDir / "VTK" / (set.name() + ".pvd"), std::numeric_limits<double>::max())).first;
             it->second.add(times[k].first, file);
-            std::cout << "    " << set.name() << " at " << times[k].second << ": " << set.size() << " particles -> VTK/" << file << '\n';
+            std::cout << "    [" << k + 1 << '/' << times.size() << "] " << set.name() << " at " << times[k].second << ": "
+                      << set.size() << " particles -> VTK/" << file << '\n';
         }
     }
 }
@@ -139,8 +103,7 @@ int main(int argc, char** argv)
     try
     {
         ArgList args("sphdemToVTK", "Writes the case's time directories to VTK (VTK/<set>_<index>.vtp, VTK/<set>.pvd) for ParaView.");
-        args.addOption("time", "ranges", "times to convert: values and inclusive ranges, e.g. '0.1,0.5:1' or ':0.2'", "Time selection");
-        args.addBoolOption("latestTime", "convert the latest time only", "Time selection");
+        timeSelector::addOptions(args, "convert");
         args.addOption("sets", "(names)", "only these particle sets, e.g. '(water beads)'");
         args.addOption("fields", "(names)", "only these fields (positions always), e.g. '(p U)'");
         args.addNote("The series VTK/<set>.pvd keep the entries of times not converted; a converted time replaces its entry.");
@@ -148,7 +111,7 @@ int main(int argc, char** argv)
         args.printBanner(std::cout);
         const auto start = std::chrono::steady_clock::now();
         PhaseTimers timers;
-        const auto times = selectTimes(args);
+        const auto times = timeSelector::select(args);
         std::cout << "Converting " << times.size() << " time(s)\n";
         {
             PhaseTimers::Scope s(timers, timers.phase("output"));

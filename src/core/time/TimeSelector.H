@@ -1,0 +1,28 @@
+#pragma once
+// The time selection of the utilities that work on a case's written times, as OpenFOAM's
+// timeSelector: -time '0.1,0.5:1' (values and inclusive ranges, open-ended as ':0.2' or '0.5:'),
+// -latestTime, and with -withZero also the 0 directory, which is left out by default where a
+// utility says so (the initial state, as foamListTimes leaves it out).
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sphdem
+{
+
+class ArgList;
+
+namespace timeSelector
+{
+
+// Adds -time and -latestTime (and -withZero where the 0 directory is left out by default).
+void addOptions(ArgList& args, const std::string& verb, bool zeroOptional = false);
+
+// The case's time directories the options select, in time order: (value, directory name).
+// Throws a FatalError when the case has none or the selection matches none.
+std::vector<std::pair<double, std::string>> select(const ArgList& args, bool zeroOptional = false);
+
+}  // namespace timeSelector
+
+}  // namespace sphdem

@@ -1,0 +1,1 @@
+sphdem_application(sphdemListTimes SOURCES sphdemListTimes.C DEPENDS core)
