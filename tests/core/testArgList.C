@@ -68,6 +68,20 @@ TEST(ArgList, versionNamesTheProgramAndTheReleaseAndStops)
     EXPECT_EQ(testing::internal::GetCapturedStdout(), std::string("tool: sphdem ") + SPHDEM_VERSION + "\n");
 }
 
+TEST(ArgList, dictIsTakenFromTheCaseAsOpenFoamDoes)
+{
+    const auto path = [](std::vector<std::string> argv) {
+        ArgList a("tool", "A test tool.");
+        a.addDictOption("system/toolDict");
+        Argv v(std::move(argv));
+        EXPECT_TRUE(a.parse(v.argc(), v.argv()));
+        return a.dictPath();
+    };
+    EXPECT_EQ(path({"tool", "-case", "/tmp"}), std::filesystem::path("/tmp/system/toolDict"));
+    EXPECT_EQ(path({"tool", "-case", "/tmp", "-dict", "system/otherDict"}), std::filesystem::path("/tmp/system/otherDict"));
+    EXPECT_EQ(path({"tool", "-case", "/tmp", "-dict", "/etc/absoluteDict"}), std::filesystem::path("/etc/absoluteDict"));
+}
+
 TEST(ArgList, usageErrors)
 {
     const auto error = [](std::vector<std::string> args) {

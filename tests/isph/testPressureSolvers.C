@@ -95,8 +95,11 @@ TEST(PressureSolvers, nonConvergenceIsReported)
 
 TEST(PressureSolvers, badDictionariesAreRefused)
 {
-    std::string e = errorOf([] { solver("solver GAMG;"); });
-    EXPECT_NE(e.find("Unknown pressure solver type 'GAMG'. Valid pressure solver types are: (PCG PBiCGStab CHOLMOD)"), std::string::npos) << e;
+    std::string e = errorOf([] { solver("solver Jacobi;"); });
+    EXPECT_NE(e.find("Unknown pressure solver type 'Jacobi'. Valid pressure solver types are: (PCG PBiCGStab CHOLMOD)"), std::string::npos) << e;
+    // OpenFOAM's GAMG is a solver; here a preconditioner: the error says how to write it.
+    e = errorOf([] { solver("solver GAMG;"); });
+    EXPECT_NE(e.find("'GAMG' is a preconditioner of PCG here, not a solver: write 'solver PCG; preconditioner GAMG;'"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; preconditioner DILU;"); });
     EXPECT_NE(e.find("Unknown preconditioner type 'DILU'. Valid preconditioner types are: (auto diagonal DIC GAMG BoomerAMG none)"), std::string::npos) << e;
     e = errorOf([] { solver("solver PCG; tolerance 2;"); });

@@ -32,6 +32,10 @@ before=$(md5sum < "$file")
 "$tool" "$file" -entry solvers/p/tolerance -set "(1 2" > /dev/null 2>&1 && fail "an unbalanced value was accepted"
 [ "$(md5sum < "$file")" = "$before" ] || fail "a refused edit changed the file"
 "$tool" "$file" -entry nope -value > /dev/null 2>&1 && fail "a missing entry must be an error"
+# A value over a whole sub-dictionary is refused (it replaced 'functions' with '3' silently).
+out=$("$tool" "$file" -entry solvers/p -set 3 2>&1) && fail "-set of a value over a sub-dictionary was accepted"
+grep -q "is a sub-dictionary" <<< "$out" || fail "-set over a sub-dictionary: $out"
+[ "$(md5sum < "$file")" = "$before" ] || fail "a refused -set over a sub-dictionary changed the file"
 "$tool" -help | grep -q -- "-remove" || fail "-help does not list -remove"
 if command -v foamDictionary > /dev/null; then
     export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}

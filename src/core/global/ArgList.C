@@ -45,6 +45,18 @@ void ArgList::addArgument(const std::string& name, const std::string& descriptio
     positional_.emplace_back(name, description);
 }
 
+void ArgList::addDictOption(const std::string& standard)
+{
+    standardDict_ = standard;
+    addOption("dict", "file", "Use this dictionary instead of " + standard + " (a relative path is taken from the case)");
+}
+
+std::filesystem::path ArgList::dictPath() const
+{
+    const std::filesystem::path given = found("dict") ? std::filesystem::path(option("dict")) : std::filesystem::path(standardDict_);
+    return given.is_absolute() ? given : caseDir_ / given;
+}
+
 const ArgList::Option* ArgList::findOption(const std::string& name) const
 {
     for (const Option& o : options_)

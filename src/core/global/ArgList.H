@@ -37,6 +37,10 @@ public:
     std::size_t nArguments() const { return arguments_.size(); }
 
     const std::filesystem::path& caseDir() const { return caseDir_; }
+    // -dict <file>, as OpenFOAM's: a relative path is taken from the case directory; without the
+    // option, the case's `standard` (e.g. system/createParticlesDict). addDictOption declares it.
+    void addDictOption(const std::string& standard);
+    std::filesystem::path dictPath() const;
     bool functionObjects() const { return !found("noFunctionObjects"); }
     const std::string& commandLine() const { return commandLine_; }
 
@@ -58,6 +62,7 @@ private:
     std::map<std::string, std::string> values_;
     std::vector<std::string> arguments_;
     std::filesystem::path caseDir_ = ".";
+    std::string standardDict_;
 };
 
 }  // namespace sphdem

@@ -1,6 +1,8 @@
 #include "PressureSolver.H"
 #include "error/FatalError.H"
+#include "runTimeSelection/RunTimeSelection.H"
 
+#include <algorithm>
 #include <iomanip>
 #include <ostream>
 
@@ -36,6 +38,14 @@ template class RunTimeSelectionTable<Tagged<PBiCGStabPreconditionerTag, Pressure
 std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& fvSolution, const std::string& field)
 {
     const Dictionary& d = fvSolution.subDict("solvers").subDict(field);
+    // OpenFOAM's GAMG is a solver; here it is one of PCG's preconditioners, as are DIC and BoomerAMG.
+    const Entry* e = d.find("solver");
+    const std::string name = e && !e->isDict() ? d.get<std::string>("solver") : "";
+    const auto solvers = Table::names(), preconditioners = PcgPreconditioners::names();
+    if (std::find(solvers.begin(), solvers.end(), name) == solvers.end()
+        && std::find(preconditioners.begin(), preconditioners.end(), name) != preconditioners.end())
+        throw FatalError(e->file, e->line, d.where("solver") + ": '" + name + "' is a preconditioner of PCG here, not a solver: write 'solver PCG; preconditioner "
+                                               + name + ";'. Valid pressure solvers are: " + listNames(solvers));
     return Table::New("pressure solver", d, "solver", d);
 }
 

@@ -134,6 +134,12 @@ void editInPlace(const ArgList& args, const Dictionary& dict, const std::string&
     const std::string text = readTextFile(file);
     std::string value;
     if (!args.found("remove")) value = args.option(args.found("set") ? "set" : "add");
+    // A value over a whole sub-dictionary ("functions 3;") is a slip of -entry, not an edit.
+    const Located target = locate(dict, splitPath(args.option("entry")));
+    if (args.found("set") && target.entry && target.entry->isDict() && value.find('{') == std::string::npos)
+        throw FatalError(file, target.entry->line, "entry '" + args.option("entry") + "' is a sub-dictionary: -set '" + value
+                                                       + "' would replace all of it with a value. Set one of its entries (-entry "
+                                                       + args.option("entry") + "/<name>), give a dictionary ('{ ... }'), or -remove it first");
     const std::string edited = edit(text, dict, file, args.option("entry"), args.found("remove") ? nullptr : &value);
     DictionaryParser check;
     check.setCaseDirectory(args.caseDir());

@@ -62,15 +62,14 @@ int main(int argc, char** argv)
     try
     {
         ArgList args("createParticles", "Create the initial particle sets of a case from system/createParticlesDict.");
-        args.addOption("dict", "file", "Use this dictionary instead of system/createParticlesDict");
+        args.addDictOption("system/createParticlesDict");
         args.addNote("The sets are written into the start time directory (controlDict startTime) and as\n"
                      "VTK/<set>.pvd for ParaView. See doc/createParticles.md for every entry.");
         if (!args.parse(argc, argv)) return 0;
         args.printBanner(std::cout);
         const auto start = std::chrono::steady_clock::now();
         PhaseTimers timers;
-        const fs::path dictFile = args.found("dict") ? fs::path(args.option("dict")) : args.caseDir() / "system" / "createParticlesDict";
-        const Dictionary dict = Dictionary::read(dictFile);
+        const Dictionary dict = Dictionary::read(args.dictPath());
         const label dimension = dict.getChecked<label>("dimension", [](label d) { return d == 2 || d == 3; }, "2 or 3");
         if (dimension == 2) run<2>(args, dict, timers);
         else run<3>(args, dict, timers);

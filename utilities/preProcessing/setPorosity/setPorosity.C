@@ -141,12 +141,13 @@ int main(int argc, char** argv)
     try
     {
         ArgList args("setPorosity", "Set the porosity and grain size of fixed porous structures from system/setPorosityDict.");
+        args.addDictOption("system/setPorosityDict");
         args.addNote("Writes constant/porosityField (sampled by isphDem every step) and the porosity, d50 and\n"
                      "mass fields of the water set at the start time. See doc/porousFlow.md.");
         if (!args.parse(argc, argv)) return 0;
         args.printBanner(std::cout);
         const auto start = std::chrono::steady_clock::now();
-        const Dictionary dict = Dictionary::read(args.caseDir() / "system" / "setPorosityDict");
+        const Dictionary dict = Dictionary::read(args.dictPath());
         const Time time(args.caseDir());
         const label dimension = timeDirectoryDimension(time.timePath());
         PhaseTimers timers;
