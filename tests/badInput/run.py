@@ -99,10 +99,17 @@ def mutate(case, file, action, argument):
     if action == "garbage":
         path.write_bytes(random.Random(file).randbytes(int(argument)))
         return 0
+    if action == "scramble":  # random bytes inside the data, the size kept (a damaged disk block)
+        fraction, count = argument.split(" ")
+        data = bytearray(path.read_bytes())
+        at = int(len(data) * float(fraction))
+        data[at:at + int(count)] = random.Random(file).randbytes(int(count))
+        path.write_bytes(bytes(data))
+        return 0
     if action == "delete":
         path.unlink()
         return 0
-    sys.exit(f"corpus: unknown action '{action}' (valid: set remove rename replace truncate garbage delete)")
+    sys.exit(f"corpus: unknown action '{action}' (valid: set remove rename replace truncate garbage scramble delete)")
 
 
 def check(name, program, file, line, expected, status, out, before, after):
@@ -112,8 +119,11 @@ def check(name, program, file, line, expected, status, out, before, after):
         if status != 0:
             problems.append(f"exit status {status}: a misspelt optional keyword must only warn")
         warnings = [text for text in out.splitlines() if "Warning" in text]
-        if not any(all(e in text for e in expected[1:]) for text in warnings):
+        meant = [text for text in warnings if all(e in text for e in expected[1:])]
+        if not meant:
             problems.append(f"no warning holding {expected[1:]}")
+        if len(meant) > 1:
+            problems.append(f"the warning is given {len(meant)} times, not once")
         if warnings and line and not re.search(rf"{shown}:{line}\b", "\n".join(warnings)):
             problems.append(f"the warning does not name {file}:{line}")
         return problems

@@ -245,6 +245,43 @@ TEST(ParticleGenerator, randomPolydispersePacksHaveNoOverlap)
     }
 }
 
+TEST(ParticleGenerator, grainRegionsStartMovingAndSpinning)
+{
+    auto gen2 = generate<2>(R"d(beads { kind grain; diameter 0.01; density 2500; velocity (1.5 -2); angularVelocity 30;
+                           geometry { type box; min (0 0); max (0.05 0.05); } })d");
+    const auto& b2 = setNamed(gen2, "beads");
+    ASSERT_GT(b2.size(), 0u);
+    for (std::size_t i = 0; i < b2.size(); ++i)
+    {
+        EXPECT_EQ(b2.field<Vector2>("U")[i], Vector2(1.5, -2));
+        EXPECT_EQ(b2.field<scalar>("omega")[i], 30.0);  // 2D: about z, the DEM's scalar spin
+    }
+    auto gen3 = generate<3>(R"d(beads { kind grain; diameter 0.01; density 2500; angularVelocity (0 0 -4);
+                           geometry { type box; min (0 0 0); max (0.03 0.03 0.03); } })d");
+    const auto& b3 = setNamed(gen3, "beads");
+    ASSERT_GT(b3.size(), 0u);
+    EXPECT_EQ(b3.field<Vector3>("omega")[0], Vector3(0, 0, -4));
+    EXPECT_EQ(b3.field<Vector3>("U")[0], Vector3::Zero());
+}
+
+TEST(ParticleGenerator, theVolumeMadeIsSetAgainstTheRegions)
+{
+    // 0.2945 x 0.3533 m at 10 mm: 29 x 35 particles hold 0.1015 m^2 of the box's 0.10405 (-2.4%).
+    testing::internal::CaptureStderr();
+    auto gen = generate<2>("water { kind fluid; density 1000; geometry { type box; min (0 0); max (0.2945 0.3533); } }");
+    const std::string warned = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(setNamed(gen, "water").size(), 29u * 35u);
+    const std::string detail = gen.summary().at(0).detail;
+    EXPECT_NE(detail.find("volume 0.1015 of the region's 0.1040"), std::string::npos) << detail;
+    EXPECT_NE(detail.find("(-2.4%)"), std::string::npos) << detail;
+    EXPECT_NE(warned.find("region 'water': its lattice holds a volume of 0.1015"), std::string::npos) << warned;
+    // Faces on the lattice's planes: the volume asked for, exactly, and no warning.
+    testing::internal::CaptureStderr();
+    auto exact = generate<2>("water { kind fluid; density 1000; geometry { type box; min (0 0); max (0.3 0.35); } }");
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    EXPECT_NE(exact.summary().at(0).detail.find("(+0.0%)"), std::string::npos) << exact.summary().at(0).detail;
+}
+
 TEST(ParticleGenerator, badRegionsAreRefused)
 {
     const auto error = [](const std::string& regions) { return errorOf([&] { generate<2>(regions); }); };
@@ -263,6 +300,13 @@ TEST(ParticleGenerator, badRegionsAreRefused)
     EXPECT_NE(e.find("entry 'regions.a.density': expected a density > 0"), std::string::npos) << e;
     e = error("a { kind fluid; density 1000; carve (ghost); geometry { type box; min (0 0); max (1 1); } }");
     EXPECT_NE(e.find("Unknown set type 'ghost'"), std::string::npos) << e;
+    // A misspelt optional entry would start the water at p = 0: refused, naming the one meant.
+    e = error("a { kind fluid; density 1000; hydrostatc { freeSurface 1; } geometry { type box; min (0 0); max (1 1); } }");
+    EXPECT_NE(e.find("entry 'regions.a.hydrostatc' is not a keyword here: did you mean 'hydrostatic'?"), std::string::npos) << e;
+    // Two fluid regions over one place would put two particles at each point there.
+    e = error("a { kind fluid; density 1000; geometry { type box; min (0 0); max (0.1 0.1); } }\n"
+              "b { kind fluid; set a; density 1000; geometry { type box; min (0.05 0); max (0.2 0.1); } }");
+    EXPECT_NE(e.find("createParticlesDict:5: the fluid regions 'a', 'b' of set 'a' overlap: 50 pair(s)"), std::string::npos) << e;
     e = errorOf([] {
         Dictionary d = Dictionary::parse("spacing -0.01; regions {}", "createParticlesDict");
         ParticleGenerator<2> g(d, ".", Vector2::Zero(), 2.6);

@@ -7,6 +7,7 @@
 #include "io/VTKWriter.H"
 #include "case/CaseSettings.H"
 #include "time/RunProgress.H"
+#include "primitives/NumberText.H"
 
 #include <iostream>
 #include <limits>
@@ -221,8 +222,43 @@ void CoupledSolver<Dim>::startEnergyGuard()
 }
 
 template<int Dim>
+void CoupledSolver<Dim>::refuseUnsteppableStart() const
+{
+    // Inputs beyond any water flow (g, nu or a velocity of 1e300) make the stable step vanish:
+    // the first step would overflow and stop on a non-finite velocity without saying why. The
+    // same bound as chooseNextStep's, said before the first step with the input behind it.
+    if (!isph_) return;
+    StepLimit limit = StepLimit::none;
+    const double stable = isph_->stableDeltaT(time_.maxCo(), &limit);
+    if (stable >= 1e-3 * initialDeltaT_) return;
+    const std::string step = " makes the stable time step " + numberText(stable) + " s, below a thousandth of deltaT "
+                             + numberText(initialDeltaT_) + " s in system/controlDict";
+    const auto entryOf = [&](const std::string& file, const std::string& key) {
+        const Dictionary d = Dictionary::read(caseDir_ / file);
+        const Entry* e = d.find(key);
+        return std::make_pair(d.file(), e ? e->line : 0);
+    };
+    if (limit == StepLimit::viscous)
+    {
+        const auto [file, line] = entryOf("constant/transportProperties", "nu");
+        throw FatalError(file, line, "entry 'nu': a viscosity of " + numberText(isphSettings_.nu) + " m^2/s" + step
+                                         + ": expected the kinematic viscosity of the water (1e-6 m^2/s)");
+    }
+    if (limit == StepLimit::acceleration)
+    {
+        const auto [file, line] = entryOf("constant/g", "value");
+        throw FatalError(file, line, "entry 'value': a gravity of " + numberText(isphSettings_.gravity.stableNorm()) + " m/s^2" + step
+                                         + ": expected the gravity of a water flow (9.81 m/s^2)");
+    }
+    throw FatalError((time_.timePath() / water_->name() / "U").string(), 0,
+                     "the water's fastest particle moves at " + numberText(isph_->maxSpeed()) + " m/s, which" + step
+                         + ": expected the speeds of a water flow (createParticlesDict: velocity)");
+}
+
+template<int Dim>
 void CoupledSolver<Dim>::run()
 {
+    refuseUnsteppableStart();
     std::cout << "Starting time loop\n\n";
     RunProgress progress(time_.progressInterval(), time_.value(), time_.timeIndex(), time_.elapsedClockTime());
     try
@@ -353,11 +389,11 @@ void CoupledSolver<Dim>::chooseNextStep()
     // instead of crawling on towards NaN. (Impacts take the step down by 10-20 times; a coupled
     // run that blew up at 2 mm crawled on at 1e-4 of its first step, 150 km/s.)
     if (stable < 1e-3 * initialDeltaT_)
-        throw FatalError("the stable time step fell to " + std::to_string(stable) + " s at t = " + time_.timeName()
-                         + " (max |U| = " + std::to_string(isph_->maxSpeed()) + " m/s): the flow is unstable");
+        throw FatalError("the stable time step fell to " + numberText(stable) + " s at t = " + time_.timeName()
+                         + " (max |U| = " + numberText(isph_->maxSpeed()) + " m/s): the flow is unstable");
     if (!time_.adjustTimeStep() && stable < time_.deltaT() && !warnedStep_)
     {
-        warning("deltaT " + std::to_string(time_.deltaT()) + " s exceeds the stable step " + std::to_string(stable) + " s (limited by "
+        warning("deltaT " + numberText(time_.deltaT()) + " s exceeds the stable step " + numberText(stable) + " s (limited by "
                 + limitName + "): using the stable step");
         warnedStep_ = true;
     }

@@ -51,6 +51,7 @@ private:
     void startFunctionObjects();
     void startEnergyGuard();
 
+    void refuseUnsteppableStart() const;
     void step();
     void sortByCell();
     void applyOpenBoundaries();

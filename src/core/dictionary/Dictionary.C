@@ -224,9 +224,12 @@ ValueReader Dictionary::reader(const std::string& key) const
     const Entry* e = find(key);
     if (!e)
     {
+        // Where it belongs: the misspelt entry's line, else the sub-dictionary's (a top level has none).
         const Entry* near = misspeltAs(key);
-        throw FatalError(near ? near->file : file_, near ? near->line : 0,
-                         where(key) + " is missing" + (near ? " (found '" + near->keyword() + "': misspelt?)" : ""));
+        const std::string expected = " (expected '" + key + " <value>;' "
+                                     + (parent_ ? "in the sub-dictionary '" + name_ + "' that starts here)" : "at the top level)");
+        throw FatalError(near ? near->file : file_, near ? near->line : parent_ ? line_ : 0,
+                         where(key) + " is missing" + (near ? " (found '" + near->keyword() + "': misspelt?)" : expected));
     }
     if (e->isDict()) throw FatalError(e->file, e->line, where(key) + ": expected a value, found a sub-dictionary");
     return ValueReader(e->tokens(), e->file, e->line, where(key));
@@ -278,6 +281,18 @@ void Dictionary::warnUnknownKeys(const std::vector<std::string>& known) const
         warning(locationPrefix(e.file, e.line) + where(e.keyword()) + " is not used"
                 + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
     }
+}
+
+void Dictionary::refuseMisspeltKeys(const std::vector<std::string>& known) const
+{
+    for (const Entry& e : entries_)
+    {
+        if (e.isPattern() || std::find(known.begin(), known.end(), e.keyword()) != known.end()) continue;
+        const std::string hint = closestMatch(e.keyword(), known);
+        if (!hint.empty())
+            throw FatalError(e.file, e.line, where(e.keyword()) + " is not a keyword here: did you mean '" + hint + "'?");
+    }
+    warnUnknownKeys(known);
 }
 
 Entry& Dictionary::add(Entry entry, bool merge)

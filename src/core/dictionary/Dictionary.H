@@ -68,6 +68,10 @@ public:
     ValueReader reader(const std::string& key) const;
     // Warns about keywords that are not in `known` and names the closest known one.
     void warnUnknownKeys(const std::vector<std::string>& known) const;
+    // The same, but an unknown keyword that is a misspelling of a known one is an error: for
+    // dictionaries whose optional entries silently change the result (createParticles' regions:
+    // a misspelt hydrostatic started the water at p = 0) and whose program is quick to rerun.
+    void refuseMisspeltKeys(const std::vector<std::string>& known) const;
 
     // ---- modification ----
     // Adds or replaces (in place) an entry; with merge, a dictionary merges into an existing one.

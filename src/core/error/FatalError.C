@@ -1,6 +1,8 @@
 #include "FatalError.H"
 
 #include <iostream>
+#include <mutex>
+#include <set>
 
 namespace sphdem
 {
@@ -29,7 +31,12 @@ int reportFatalError(const std::exception& error)
 
 void warning(const std::string& message)
 {
-    std::cerr << "--> sphdem Warning: " << message << '\n';
+    // Once per program run: a dictionary read once per grain pair or per step (a misspelt
+    // friction was warned five times) says it once.
+    static std::mutex mutex;
+    static std::set<std::string> said;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (said.insert(message).second) std::cerr << "--> sphdem Warning: " << message << '\n';
 }
 
 }  // namespace sphdem

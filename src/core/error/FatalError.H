@@ -33,7 +33,7 @@ std::string locationPrefix(const std::string& file, int line);
 // Prints the error in the OpenFOAM-like layout used by every program and returns the exit code (1).
 int reportFatalError(const std::exception& error);
 
-// Non-fatal diagnostics go to stderr with a recognisable prefix.
+// Non-fatal diagnostics go to stderr with a recognisable prefix, each message once per run.
 void warning(const std::string& message);
 
 }  // namespace sphdem

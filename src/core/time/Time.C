@@ -1,6 +1,7 @@
 #include "Time.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
+#include "primitives/NumberText.H"
 
 #include <algorithm>
 #include <charconv>
@@ -61,7 +62,26 @@ Time::Time(const fs::path& caseDir)
         deltaT_ = adjustTimeStep_ ? next : std::min(requestedDeltaT_, next);
         deltaT0_ = d.getChecked<double>("deltaT0", positive, "a time step > 0");
     }
+    else if (startTime_ > 0)
+        // A time isphDem wrote holds it; without it the run can go on, but not step for step.
+        warning(state.string() + " not found: the run starts at t = " + timeName(startTime_)
+                + " with time index 0 and controlDict's deltaT, not with the step an uninterrupted run would take "
+                  "(its results then differ from that run's in the last digits)");
+    refuseEndlessFixedStep();
     resetWriteIndex();
+}
+
+void Time::refuseEndlessFixedStep() const
+{
+    // A fixed step that cannot reach endTime (1e-30 s: t + deltaT rounds back to t, or would take
+    // 1e30 steps) would run for ever without a word.
+    if (adjustTimeStep_) return;
+    const double steps = (endTime_ - value_) / requestedDeltaT_;
+    if (steps > 1e9 || value_ + requestedDeltaT_ == value_)
+        throw FatalError(controlDictPath_.string(), controlDict_.find("deltaT")->line,
+                         "entry 'deltaT': a fixed step of " + numberText(requestedDeltaT_) + " s would take " + numberText(steps)
+                             + " steps from t = " + timeName(value_) + " to endTime " + timeName(endTime_)
+                             + ": expected a step that reaches endTime in at most 1e9 steps (or adjustTimeStep yes)");
 }
 
 void Time::resetWriteIndex()
@@ -262,7 +282,7 @@ void Time::writeAndStop()
 void Time::setDeltaT(double stableDeltaT)
 {
     if (!(stableDeltaT > 0) || !std::isfinite(stableDeltaT))
-        throw FatalError("time step " + std::to_string(stableDeltaT) + " proposed at t = " + timeName()
+        throw FatalError("time step " + numberText(stableDeltaT) + " proposed at t = " + timeName()
                          + " is not a positive finite number");
     lastStableDeltaT_ = stableDeltaT;
     if (adjustTimeStep_)

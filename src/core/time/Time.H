@@ -91,6 +91,7 @@ private:
     void readSettings(const Dictionary& dict);
     void adjustToWriteTimes();
     void resetWriteIndex();
+    void refuseEndlessFixedStep() const;
     // The number of runTime write intervals from t = 0 to this time (within half the step taken).
     long runTimeWriteIndex(double stepTaken) const;
 

@@ -452,14 +452,14 @@ bool DemSolver<Dim>::drift(double h)
         std::string ids;
         std::vector<std::size_t> bad;
         for (std::size_t i = 0; i < grains_.size(); ++i)
-            if (!x[i].allFinite())
+            if (!std::isfinite((x[i] - origin[i]).squaredNorm()))
             {
                 if (ids.size() < 200) ids += " " + std::to_string(grains_.id()[i]);
                 bad.push_back(i);
                 x[i] = origin[i];
             }
         throw NonFiniteState("DEM: " + std::to_string(bad.size()) + " grain position(s) of set '" + grains_.name()
-                             + "' became NaN or infinite at t = " + str(time_) + " (grain ids" + ids
+                             + "' became NaN or infinite (or moved by more than 1e150 m) at t = " + str(time_) + " (grain ids" + ids
                              + "): the contact parameters or loads are unstable", grains_.name(), bad);
     }
     if (settings_.bounded) findLostGrains();

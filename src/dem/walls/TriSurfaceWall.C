@@ -3,6 +3,7 @@
 #include "ClosestPoint.H"
 #include "error/FatalError.H"
 #include "geometry/TriSurface.H"
+#include "primitives/NumberText.H"
 
 #include <vtkCellArray.h>
 #include <vtkCutter.h>
@@ -114,7 +115,7 @@ TriSurfaceWall<Dim>::TriSurfaceWall(const std::string& name, const Dictionary& d
         const double z0 = dict.getOrDefault<double>("z0", 0.5 * (b[4] + b[5]));
         readSection(*surface, z0, points_, elements_, elementNormals_);
         if (elements_.empty())
-            throw FatalError(file.string(), 0, "the surface does not cross the plane z = " + std::to_string(z0)
+            throw FatalError(file.string(), 0, "the surface does not cross the plane z = " + numberText(z0)
                                                + " of the 2D case (set z0, translate it, or check its units with 'scale')");
     }
 }

@@ -3,6 +3,7 @@
 #include "dictionary/Dictionary.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
+#include "primitives/NumberText.H"
 
 #include <array>
 #include <cmath>
@@ -50,21 +51,21 @@ Inlets<Dim> Inlets<Dim>::read(const fs::path& caseDir, double dx, double R, doub
         // rearmost layer, which has nothing behind it (it counts as free surface, p = 0) and
         // moves up to a spacing towards the plane before the next one enters.
         if (z.depth < R + dx - 1e-9 * dx)
-            throw FatalError(box.file(), box.line(), where + ".buffer: the buffer is " + std::to_string(z.depth)
+            throw FatalError(box.file(), box.line(), where + ".buffer: the buffer is " + numberText(z.depth)
                              + " m deep along the direction; expected at least the kernel support plus a spacing, "
-                             + std::to_string(R + dx) + " m");
+                             + numberText(R + dx) + " m");
         const double top = inlets.highestCorner(z);
         if (z.type == Type::velocity) z.speed = d.getChecked<double>("velocity", [](double v) { return v > 0; }, "a speed > 0 [m/s]");
         // Filled only inside the box: a level above it would hold a pressure with no water for it.
         const auto withinBox = [top](double level) { return level <= top + 1e-12; };
-        const std::string expected = "a level no higher than the buffer's top, " + std::to_string(top) + " m";
+        const std::string expected = "a level no higher than the buffer's top, " + numberText(top) + " m";
         z.level = z.type == Type::level ? d.getChecked<double>("level", withinBox, expected)
                                         : d.getCheckedOrDefault<double>("level", top, withinBox, expected);
         inlets.fillCrossSection(z);
         bool belowLevel = false;
         for (const Vector<Dim>& x : z.crossSection) belowLevel = belowLevel || inlets.height(x - z.sign * 0.5 * dx * Vector<Dim>::Unit(z.axis)) < z.level;
         if (!belowLevel)
-            throw FatalError(e.file, e.line, where + ": no particle of the buffer lies below the level " + std::to_string(z.level) + " m");
+            throw FatalError(e.file, e.line, where + ": no particle of the buffer lies below the level " + numberText(z.level) + " m");
         inlets.zones_.push_back(std::move(z));
     }
     return inlets;

@@ -340,7 +340,7 @@ double IsphSolver<Dim>::stableDeltaT(double maxCo, StepLimit* limit) const
     // step too (IsphSettings::maxWaveCourant says why 0.1), never above maxCo.
     if (waveSpeed_ > 0) bound(std::min(maxCo, settings_.maxWaveCourant) * h_ / (maxSpeed_ + waveSpeed_), StepLimit::waveCourant);
     if (settings_.nu > 0) bound(isph::viscousStepFactor * h_ * h_ / (settings_.nu * maxViscosityFactor_), StepLimit::viscous);
-    const double a = std::max(maxAcceleration_, settings_.gravity.norm());
+    const double a = std::max(maxAcceleration_, settings_.gravity.stableNorm());  // finite for |g| up to 1e308
     if (a > 0) bound(isph::accelerationStepFactor * std::sqrt(h_ / a), StepLimit::acceleration);
     if (limit) *limit = by;
     return dt;

@@ -1,9 +1,11 @@
 #include "Generators.H"
 #include "error/FatalError.H"
 #include "neighbours/CellList.H"
+#include "primitives/NumberText.H"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace sphdem
@@ -16,6 +18,25 @@ std::vector<Vector<Dim>> fillShape(const Shape<Dim>& shape, double spacing, cons
     for (const Vector<Dim>& x : latticePoints(shape.bounds(), spacing, origin, type))
         if (shape.inside(x)) points.push_back(x);
     return points;
+}
+
+template<int Dim>
+double sampledVolume(const Shape<Dim>& shape, double spacing)
+{
+    const BoundBox<Dim> box = shape.bounds();
+    if (!box.finite()) return std::numeric_limits<double>::quiet_NaN();
+    const double boxVolume = (box.max - box.min).prod();
+    const double fine = std::max(spacing / 4, std::pow(boxVolume / 4e6, 1.0 / Dim));
+    // Each cell counts the share of it on the inside, 1/2 - d/fine from the signed distance d of
+    // its centre: exact where a face crosses it parallel to its sides, so that a box's volume is
+    // not rounded to the sampling lattice.
+    BoundBox<Dim> around = box;
+    around.min.array() -= fine;
+    around.max.array() += fine;
+    double cells = 0;
+    for (const Vector<Dim>& x : latticePoints(around, fine, around.min, LatticeType::square))
+        cells += std::clamp(0.5 - shape.signedDistance(x) / fine, 0.0, 1.0);
+    return cells * std::pow(fine, Dim);
 }
 
 template<int Dim>
@@ -68,7 +89,7 @@ GrainPoints<Dim> packGrains(const Shape<Dim>& shape, GrainPacking packing, doubl
         {
             if (long(sites.size()) < count)
                 throw FatalError("the grain region holds " + std::to_string(sites.size()) + " grains of diameter "
-                                 + std::to_string(maxDiameter) + " in a hexagonal pack, but count is "
+                                 + numberText(maxDiameter) + " in a hexagonal pack, but count is "
                                  + std::to_string(count) + ": enlarge the region");
             sites.resize(std::size_t(count));
         }
@@ -116,6 +137,8 @@ GrainPoints<Dim> packGrains(const Shape<Dim>& shape, GrainPacking packing, doubl
 
 template std::vector<Vector<2>> fillShape<2>(const Shape<2>&, double, const Vector<2>&, LatticeType);
 template std::vector<Vector<3>> fillShape<3>(const Shape<3>&, double, const Vector<3>&, LatticeType);
+template double sampledVolume<2>(const Shape<2>&, double);
+template double sampledVolume<3>(const Shape<3>&, double);
 template WallPoints<2> wallLayers<2>(const Shape<2>&, WallSide, double, double, const Vector<2>&, const std::function<bool(const Vector<2>&)>&);
 template WallPoints<3> wallLayers<3>(const Shape<3>&, WallSide, double, double, const Vector<3>&, const std::function<bool(const Vector<3>&)>&);
 template GrainPoints<2> packGrains<2>(const Shape<2>&, GrainPacking, double, const std::function<double(std::mt19937_64&)>&, long, unsigned, const Vector<2>&, double);

@@ -16,6 +16,12 @@ namespace sphdem
 template<int Dim>
 std::vector<Vector<Dim>> fillShape(const Shape<Dim>& shape, double spacing, const Vector<Dim>& origin, LatticeType type);
 
+// The shape's volume (area in 2D) summed over a square lattice finer than `spacing` (a quarter of
+// it, coarser where that would take more than 4e6 points): what a fluid region asks for, against
+// what its lattice holds. NaN for an unbounded shape.
+template<int Dim>
+double sampledVolume(const Shape<Dim>& shape, double spacing);
+
 // Which side of the surface the wall particles go: outside a container (the fluid is inside the
 // shape: a tank) or inside a solid (the fluid is outside: an obstacle, a gate, a slope).
 enum class WallSide { outside, inside };

@@ -1,10 +1,15 @@
 #include "ParticleGenerator.H"
 #include "particleSet/GrainVolume.H"
+#include "neighbours/CellList.H"
+#include "neighbours/PairList.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
+#include "primitives/NumberText.H"
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <type_traits>
 #include <sstream>
 
 namespace sphdem
@@ -61,6 +66,28 @@ std::function<double(std::mt19937_64&)> readDiameters(const Dictionary& region, 
 }
 
 const char* faceNames[] = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
+
+// "volume 0.0995 of the region's 0.1033 (-3.7%)", and a warning above 1%: a region whose faces
+// lie between the lattice's planes is rounded to them, and the water made is not the water asked
+// for (a 0.2945 x 0.3533 m reservoir at 10 mm: -3.7%).
+std::string volumeAgainstRegion(double made, double asked, const std::string& name, const Dictionary& region)
+{
+    std::ostringstream volume;
+    volume << "volume " << made;
+    if (!(asked > 0)) return volume.str();
+    std::ostringstream change;
+    const double percent = 100 * (made / asked - 1);
+    change << std::showpos << std::fixed << std::setprecision(1) << percent << '%';
+    std::ostringstream against;
+    against << made << " where the region has " << asked << " (" << change.str() << ")";
+    if (std::abs(percent) > 1)
+        warning(region.file() + ": region '" + name + "': its lattice holds a volume of " + against.str()
+                + ": the region's faces fall between the lattice's planes (origin + k spacing); move them onto the planes,"
+                  " or the lattice with 'origin'");
+    volume << " of the region's " << asked << " (" << change.str() << ")";
+    return volume.str();
+}
+
 }  // namespace
 
 template<int Dim>
@@ -124,13 +151,15 @@ void ParticleGenerator<Dim>::generate()
         if (!kindEntry) throw FatalError(region.file(), region.line(), region.where("kind") + " is missing (fluid, wall or grain)");
         const ParticleKind kind = kindFromName(region.get<std::string>("kind"), kindEntry->file, kindEntry->line);
         s.kind = kindName(kind);
-        // Misspelt optional entries would be ignored: warn, naming the entry meant.
+        // A misspelt optional entry would be ignored and change the particles made: refused,
+        // naming the entry meant (other unknown entries are warned about).
         std::vector<std::string> known{"kind", "set", "geometry", "carve"};
         const std::vector<std::string> own = kind == ParticleKind::fluid ? std::vector<std::string>{"lattice", "density", "hydrostatic", "velocity"}
                                              : kind == ParticleKind::wall ? std::vector<std::string>{"side", "layers", "density", "open"}
-                                             : std::vector<std::string>{"diameter", "distribution", "packing", "pitch", "count", "seed", "density", "fixed"};
+                                             : std::vector<std::string>{"diameter", "distribution", "packing", "pitch", "count", "seed", "density", "fixed",
+                                                                          "velocity", "angularVelocity"};
         known.insert(known.end(), own.begin(), own.end());
-        region.warnUnknownKeys(known);
+        region.refuseMisspeltKeys(known);
         const auto shape = readShape<Dim>(region.subDict("geometry"), caseDir_);
         const Shape<Dim>* shapePtr = shape.get();
         // Where this region's particles are (negative inside): what it carves from earlier sets.
@@ -140,6 +169,40 @@ void ParticleGenerator<Dim>::generate()
         else makeGrains(region, *shape, s);
         s.carved = carve(region, zone, s.set);
         summary_.push_back(s);
+    }
+    refuseOverlappingFluid();
+}
+
+template<int Dim>
+void ParticleGenerator<Dim>::refuseOverlappingFluid() const
+{
+    // Two fluid regions over one place put two particles at (or next to) each point there: the
+    // pressure can never part them. On one lattice neighbours are a spacing apart; closer than
+    // half of one is an overlap.
+    const Dictionary& regions = dict_.subDict("regions");
+    for (const ParticleSet<Dim>& set : sets_)
+    {
+        if (set.kind() != ParticleKind::fluid || set.size() < 2) continue;
+        const auto& x = set.position();
+        Domain<Dim> domain;
+        domain.lower = domain.upper = x[0];
+        for (const auto& p : x) domain.lower = domain.lower.cwiseMin(p), domain.upper = domain.upper.cwiseMax(p);
+        domain.upper.array() += spacing_;
+        CellList<Dim> cells;
+        cells.build(x, 0.5 * spacing_, domain);
+        PairList pairs;
+        buildPairList(x, x, cells, 0.5 * spacing_, true, pairs);
+        if (pairs.nPairs() == 0) continue;
+        std::string names, last;
+        for (const RegionSummary& s : summary_)
+            if (s.set == set.name() && s.kind == kindName(ParticleKind::fluid)) names += (names.empty() ? "'" : ", '") + s.region + "'", last = s.region;
+        std::size_t i = 0;
+        while (pairs.begin(i) == pairs.end(i)) ++i;
+        std::ostringstream os;
+        os << "the fluid regions " << names << " of set '" << set.name() << "' overlap: " << pairs.nPairs() / 2
+           << " pair(s) of particles closer than half a spacing, the first at (" << x[i].transpose()
+           << "): make their shapes meet without overlapping";
+        throw FatalError(regions.file(), regions.find(last)->line, os.str());
     }
 }
 
@@ -153,7 +216,7 @@ void ParticleGenerator<Dim>::makeFluid(const Dictionary& region, const Shape<Dim
     const double rho = region.getChecked<double>("density", positive, "a density > 0 (kg/m^3)");
     const auto points = fillShape(shape, spacing_, origin_, lattice);
     if (points.empty())
-        throw FatalError(region.file(), region.line(), "region '" + s.region + "' holds no lattice point at spacing " + std::to_string(spacing_));
+        throw FatalError(region.file(), region.line(), "region '" + s.region + "' holds no lattice point at spacing " + numberText(spacing_));
     ParticleSet<Dim>& set = setFor(s.set, ParticleKind::fluid, region);
     const std::size_t first = set.append(points.size());
     const double mass = rho * latticeCellVolume<Dim>(spacing_, lattice);
@@ -182,9 +245,9 @@ void ParticleGenerator<Dim>::makeFluid(const Dictionary& region, const Shape<Dim
         if (hydrostatic) set.template field<scalar>("p")[first + i] = std::max(0.0, rho * g * (level - points[i].dot(up)));
     }
     s.created = points.size();
-    std::ostringstream os;
-    os << (lattice == LatticeType::square ? "square" : "hexagonal") << " lattice, volume " << double(points.size()) * latticeCellVolume<Dim>(spacing_, lattice);
-    s.detail = os.str();
+    const double made = double(points.size()) * latticeCellVolume<Dim>(spacing_, lattice);
+    s.detail = std::string(lattice == LatticeType::square ? "square" : "hexagonal") + " lattice, "
+               + volumeAgainstRegion(made, sampledVolume(shape, spacing_), s.region, region);
 }
 
 template<int Dim>
@@ -292,6 +355,7 @@ void ParticleGenerator<Dim>::makeGrains(const Dictionary& region, const Shape<Di
         set.template field<scalar>("mass")[first + i] = rho * sphereVolume(d);
         solid += solidVolume<Dim>(d);
     }
+    setGrainMotion(region, set, first, grains.position.size());
     // Stones held in place (a rubble mound): the DEM keeps them still, the water still sees them.
     const bool fixed = region.getOrDefault<bool>("fixed", false);
     if (fixed || set.hasField("fixed"))
@@ -306,6 +370,22 @@ void ParticleGenerator<Dim>::makeGrains(const Dictionary& region, const Shape<Di
        << (Dim == 2 ? "volume per unit depth " : "volume ") << solid << (fixed ? ", fixed" : "");
     s.detail = os.str();
     (void)b;
+}
+
+template<int Dim>
+void ParticleGenerator<Dim>::setGrainMotion(const Dictionary& region, ParticleSet<Dim>& set, std::size_t first, std::size_t n)
+{
+    // A start in motion (grains thrown at a wall, a spinning bead): U and the DEM's omega, a
+    // scalar about z in 2D (counter-clockwise positive) and a vector in 3D.
+    using GrainSpin = std::conditional_t<Dim == 2, scalar, Vector3>;
+    const Vector<Dim> velocity = region.getOrDefault<Vector<Dim>>("velocity", Vector<Dim>::Zero());
+    auto& U = set.template field<Vector<Dim>>("U");
+    for (std::size_t i = first; i < first + n; ++i) U[i] = velocity;
+    if (!region.found("angularVelocity") && !set.hasField("omega")) return;
+    const GrainSpin zero = zeroValue<GrainSpin>();
+    const GrainSpin spin = region.getOrDefault<GrainSpin>("angularVelocity", zero);
+    auto& omega = set.template addField<GrainSpin>("omega", zero);
+    for (std::size_t i = first; i < first + n; ++i) omega[i] = spin;
 }
 
 template<int Dim>

@@ -43,6 +43,8 @@ private:
     void makeWall(const Dictionary& region, const Shape<Dim>& shape, RegionSummary& s,
                   std::function<double(const Vector<Dim>&)>& zone);
     void makeGrains(const Dictionary& region, const Shape<Dim>& shape, RegionSummary& s);
+    void setGrainMotion(const Dictionary& region, ParticleSet<Dim>& set, std::size_t first, std::size_t n);
+    void refuseOverlappingFluid() const;
     std::size_t carve(const Dictionary& region, const std::function<double(const Vector<Dim>&)>& zone,
                       const std::string& self);
 

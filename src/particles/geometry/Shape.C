@@ -2,6 +2,7 @@
 #include "TriSurface.H"
 #include "error/FatalError.H"
 #include "runTimeSelection/RunTimeSelection.H"
+#include "primitives/NumberText.H"
 
 #include <cmath>
 
@@ -229,7 +230,7 @@ std::unique_ptr<Shape<Dim>> readShape(const Dictionary& dict, const fs::path& ca
         const double z0 = dict.getOrDefault<double>("z0", 0.5 * (surface->lower().z() + surface->upper().z()));
         if (Dim == 2 && (z0 <= surface->lower().z() || z0 >= surface->upper().z()))
             throw FatalError(dict.file(), dict.find("z0") ? dict.find("z0")->line : 0,
-                             dict.where("z0") + ": the plane z = " + std::to_string(z0) + " does not cut " + file.string());
+                             dict.where("z0") + ": the plane z = " + numberText(z0) + " does not cut " + file.string());
         return std::make_unique<Surface<Dim>>(std::move(surface), z0);
     }
     if (type == "union" || type == "intersection")

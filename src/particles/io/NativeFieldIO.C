@@ -3,7 +3,10 @@
 #include "fileOps/fileOps.H"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <sstream>
+#include <type_traits>
 #include <ostream>
 
 namespace sphdem
@@ -141,6 +144,44 @@ void readData(const std::string& text, std::size_t start, const std::string& fil
     r.expectEnd();
 }
 
+// What a value of the field must be, or "" where it is one: finite and below 1e30 in SI units (no
+// length, speed, pressure or mass of a case comes near), masses, diameters and densities > 0,
+// wall normals of unit length (or zero), wall distances >= 0.
+std::string implausible(const std::string& field, scalar v)
+{
+    if (!std::isfinite(v) || std::abs(v) > 1e30) return "a finite value below 1e30 in SI units";
+    if ((field == "mass" || field == "d" || field == "rho") && !(v > 0)) return "a value > 0";
+    if (field == "wallDistance" && v < 0) return "a distance >= 0";
+    return "";
+}
+
+template<int Dim>
+std::string implausible(const std::string& field, const Vector<Dim>& v)
+{
+    if (!v.allFinite() || v.norm() > 1e30) return "finite components below 1e30 in SI units";
+    // Zero where the surface has no one direction (inside a thin solid, equally far from two faces).
+    if (field == "wallNormal" && std::abs(v.norm() - 1) > 1e-3 && v.norm() != 0) return "a unit normal (or zero)";
+    return "";
+}
+
+// A damaged binary file (random bytes in it) reads as numbers such as a wall normal of 1e293
+// that the run would otherwise go on with: refused as the field is read, naming the particle.
+template<class T>
+void refuseImplausible(const std::string& field, const std::vector<T>& data, const std::string& file)
+{
+    for (std::size_t i = 0; i < data.size(); ++i)
+    {
+        const std::string expected = implausible(field, data[i]);
+        if (expected.empty()) continue;
+        std::ostringstream os;
+        if constexpr (std::is_same_v<T, scalar>) os << data[i];
+        else
+            for (int k = 0; k < data[i].size(); ++k) os << (k ? ' ' : '(') << data[i][k] << (k + 1 == data[i].size() ? ")" : "");
+        throw FatalError(file, 0, "field '" + field + "': value " + std::to_string(i) + " is " + os.str() + ", expected " + expected
+                                      + " (a damaged file? write the time again, or continue from an earlier one)");
+    }
+}
+
 }  // namespace
 
 template<int Dim>
@@ -227,6 +268,7 @@ ParticleSet<Dim> readParticleSet(const fs::path& setDir, const std::string& name
             auto& d = set.template addField<scalar>(field);
             readData(text, bodyStart, file.string(), format, d);
             check(d.size());
+            refuseImplausible(field, d, file.string());
         }
         else if (type == "label")
         {
@@ -239,6 +281,7 @@ ParticleSet<Dim> readParticleSet(const fs::path& setDir, const std::string& name
             auto& d = set.template addField<Vector<Dim>>(field);
             readData(text, bodyStart, file.string(), format, d);
             check(d.size());
+            refuseImplausible(field, d, file.string());
         }
         else
             throw FatalError(propsFile.string(), 0, "entry 'fields': unknown field type '" + type

@@ -1,5 +1,6 @@
 #include "CellList.H"
 #include "error/FatalError.H"
+#include "primitives/NumberText.H"
 
 #include <algorithm>
 #include <string>
@@ -10,7 +11,7 @@ namespace sphdem
 template<int Dim>
 void CellList<Dim>::build(const std::vector<Vector<Dim>>& x, double radius, const Domain<Dim>& domain)
 {
-    if (!(radius > 0)) throw FatalError("neighbour search radius must be > 0, found " + std::to_string(radius));
+    if (!(radius > 0)) throw FatalError("neighbour search radius must be > 0, found " + numberText(radius));
     domain_ = domain;
     radius_ = radius;
     long total = 1;
@@ -19,9 +20,9 @@ void CellList<Dim>::build(const std::vector<Vector<Dim>>& x, double radius, cons
         const double L = domain.upper[k] - domain.lower[k];
         if (!(L > 0)) throw FatalError("neighbour search: the domain has no extent in direction " + std::to_string(k));
         if (domain.periodic[k] && radius > 0.5 * L)
-            throw FatalError("neighbour search: the periodic length " + std::to_string(L) + " in direction "
+            throw FatalError("neighbour search: the periodic length " + numberText(L) + " in direction "
                              + std::to_string(k) + " must be at least twice the search radius "
-                             + std::to_string(radius));
+                             + numberText(radius));
         // Cap the grid at ~1e8 cells overall: a few huge-domain cases must not exhaust memory.
         n_[k] = std::max(1L, std::min(long(std::floor(L / radius)), long(std::pow(1e8, 1.0 / Dim))));
         cellSize_[k] = L / double(n_[k]);

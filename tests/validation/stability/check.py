@@ -16,8 +16,8 @@ blow-up, so a crash or a NaN fails here) with every speed below a bound:
 The viscous column (nu = 1e-2, Re ~ 10) must be slower than the inviscid one, and the large-step
 run must report that it reduced the step.
 Stopping variants: exit status non-zero and one clear message naming what is wrong: coincident
-(the two particle ids at one point, and the overlapping regions as the likely cause), emptyWater
-(the empty set). (The energy guard's stop is testEnergyGuard's.)"""
+(createParticles names the overlapping regions), emptyWater (the empty set), absurdSpeed (the
+velocity file and the speed that leaves no stable step). (The energy guard's stop is testEnergyGuard's.)"""
 import os
 import sys
 from pathlib import Path
@@ -61,7 +61,8 @@ for variant, bound in bounds.items():
 if not peak["viscous"] < peak["impact"]: failures.append("the viscous column is not slower")
 if "exceeds the stable step" not in (root / "largeStep" / "log.isphDem").read_text(): failures.append("no warning about the step")
 
-expected = {"coincident": ["at the same point", "overlapping fluid regions"], "emptyWater": ["water", "empty"]}
+expected = {"coincident": ["the fluid regions 'water', 'twice'", "overlap"], "emptyWater": ["water", "empty"],
+            "absurdSpeed": ["water/U", "fastest particle moves at 1e+20 m/s", "stable time step"]}
 for variant, words in expected.items():
     status = int((root / variant / "exitStatus").read_text())
     logs = "".join(p.read_text() for p in sorted((root / variant).glob("log.*")))
