@@ -150,6 +150,35 @@ TEST(FunctionObjects, WaterLevelIsTheDepth)
     EXPECT_EQ(rows[0][3], 0);
 }
 
+// Under a jet: a slab of water four rows thick 10 dx above the layer (an overturning tongue). The
+// default mode reads the layer on the bed, H; mode top reads the slab's upper face, H + 14 dx (the
+// same lattice-surface bound, 0.05 dx), as an ultrasonic gauge above the water would.
+TEST(FunctionObjects, WaterLevelTopModeReadsTheUpperFaceOfAJet)
+{
+    const auto dir = scratchDirectory("waterLevelTop");
+    ParticleSet<2> w = water();
+    const ParticleSet<2> floor = floorWall();
+    for (int row = 0; row < 4; ++row)
+        for (int col = 0; col < 20; ++col)
+        {
+            const std::size_t i = w.append(1);
+            w.position()[i] = Vector2(0.04 + (col + 0.5) * dx, H + (10 + row + 0.5) * dx);
+            w.field<scalar>("mass")[i] = rho * dx * dx;
+        }
+    PhaseTimers timers;
+    auto list = functions("bed { type waterLevel; locations ((0.05 0)); }\n"
+                          "top { type waterLevel; locations ((0.05 0)); mode top; }", dir, timers);
+    RunState<2> s = stateOf(&w, {&floor});
+    list.start(s);
+    list.execute(s);
+    const auto bed = readDat(dir / "postProcessing" / "bed" / "0" / "bed.dat");
+    const auto top = readDat(dir / "postProcessing" / "top" / "0" / "top.dat");
+    ASSERT_EQ(bed.size(), 1u);
+    ASSERT_EQ(top.size(), 1u);
+    EXPECT_NEAR(bed[0][1], H, 0.05 * dx);
+    EXPECT_NEAR(top[0][1], H + 14 * dx, 0.05 * dx);
+}
+
 // 50 particles in a block to x = 0.1 and two strays at 0.13 and 0.2: with bins of 0.01 and
 // three particles needed, the front is the block's bin edge 0.1; max is the farthest stray.
 TEST(FunctionObjects, FrontIgnoresStrays)

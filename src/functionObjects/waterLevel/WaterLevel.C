@@ -3,6 +3,7 @@
 #include "sampling/WaterSampler.H"
 
 #include "error/FatalError.H"
+#include "runTimeSelection/RunTimeSelection.H"
 
 #include <algorithm>
 #include <cmath>
@@ -12,13 +13,15 @@ namespace sphdem
 
 template<int Dim>
 WaterLevel<Dim>::WaterLevel(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context)
-    : PointFunctionObject<Dim>(name, dict, context, "locations", "Gauge")
+    : PointFunctionObject<Dim>(name, dict, context, "locations", "Gauge"),
+      top_(selectNamedOrDefault<bool>(dict, "mode", {{"bed", false}, {"top", true}}, "waterLevel mode", false))
 {}
 
 template<int Dim>
 std::vector<std::string> WaterLevel<Dim>::describe(const RunState<Dim>& s) const
 {
-    std::vector<std::string> lines{"height of the free surface above each gauge's foot, against gravity [m]"};
+    std::vector<std::string> lines{std::string("height of the ") + (top_ ? "top of the water (mode top)" : "water standing on the bed (mode bed)")
+                                   + " above each gauge's foot, against gravity [m]"};
     const std::vector<std::string> points = PointFunctionObject<Dim>::describe(s);
     lines.insert(lines.end(), points.begin(), points.end());
     return lines;
@@ -31,6 +34,46 @@ std::vector<std::string> WaterLevel<Dim>::columns(const RunState<Dim>&) const
     for (std::size_t k = 0; k < this->points().size(); ++k) c.push_back("height(" + std::to_string(k) + ")");
     return c;
 }
+
+namespace
+{
+
+// The height between wet (lo) and dry (hi), bisected to a hundredth of a spacing.
+template<class Wet>
+double bisect(const Wet& wet, double lo, double hi, double spacing)
+{
+    while (hi - lo > 0.01 * spacing)
+    {
+        const double mid = 0.5 * (lo + hi);
+        (wet(mid) ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+// Going up from the foot (samples 0..n steps): the first dry sample after a wet one.
+template<class Wet>
+double bedSurface(const Wet& wet, long n, double step, double spacing)
+{
+    bool wasWet = false;
+    for (long i = 0; i <= n; ++i)
+    {
+        const bool w = wet(double(i) * step);
+        if (wasWet && !w) return bisect(wet, double(i - 1) * step, double(i) * step, spacing);
+        wasWet = wasWet || w;
+    }
+    return 0;
+}
+
+// Coming down from above the water: the first wet sample.
+template<class Wet>
+double topSurface(const Wet& wet, long n, double step, double spacing)
+{
+    for (long i = n - 1; i >= 0; --i)
+        if (wet(double(i) * step)) return bisect(wet, double(i) * step, double(i + 1) * step, spacing);
+    return 0;
+}
+
+}  // namespace
 
 template<int Dim>
 std::vector<double> WaterLevel<Dim>::measure(const RunState<Dim>& s)
@@ -48,22 +91,9 @@ std::vector<double> WaterLevel<Dim>::measure(const RunState<Dim>& s)
     for (std::size_t k = 0; k < this->points().size(); ++k)
     {
         const Vector<Dim>& foot = this->points()[k];
-        const double range = top + support - foot.dot(up);
-        bool wasWet = false;
-        for (double z = 0; z <= range; z += step)
-        {
-            const bool wet = sampler.wet(foot + z * up) >= 0.5;
-            if (wet) wasWet = true;
-            if (!wasWet || wet) continue;
-            double lo = z - step, hi = z;  // wet at lo, dry at hi
-            while (hi - lo > 0.01 * s.spacing)
-            {
-                const double mid = 0.5 * (lo + hi);
-                (sampler.wet(foot + mid * up) >= 0.5 ? lo : hi) = mid;
-            }
-            heights[k] = 0.5 * (lo + hi);
-            break;
-        }
+        const auto wet = [&](double z) { return sampler.wet(foot + z * up) >= 0.5; };
+        const long n = long(std::floor((top + support - foot.dot(up)) / step));  // above it all is dry
+        heights[k] = top_ ? topSurface(wet, n, step, s.spacing) : bedSurface(wet, n, step, s.spacing);
     }
     return heights;
 }
