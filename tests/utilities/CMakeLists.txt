@@ -23,3 +23,8 @@ set_tests_properties(everyProgramHelpAndVersion PROPERTIES LABELS utilities)
 add_test(NAME sphdemListTimesSelection
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testSphdemListTimes.sh $<TARGET_FILE:sphdemListTimes>)
 set_tests_properties(sphdemListTimesSelection PROPERTIES LABELS utilities)
+
+# sphdemPostProcess reproduces a short gate collapse's function-object files from its written times.
+add_test(NAME sphdemPostProcessReproducesTheRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testSphdemPostProcess.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(sphdemPostProcessReproducesTheRun PROPERTIES LABELS utilities)

@@ -29,6 +29,9 @@ struct DemSettings
     Vector<Dim> boundsMin, boundsMax;
     LostGrainAction onExit = LostGrainAction::stop;
 
+    // A grain's moment of inertia about its centre [kg m^2].
+    double momentOfInertia(double mass, double diameter) const { return inertiaFactor * mass * diameter * diameter / 4; }
+
     static DemSettings parse(Dictionary dict);
     static DemSettings read(const std::filesystem::path& caseDir);
 };

@@ -117,7 +117,7 @@ void DemSolver<Dim>::updateDerived()
     for (std::size_t i = 0; i < d.size(); ++i)
     {
         radius_[i] = d[i] / 2;
-        inertia_[i] = settings_.inertiaFactor * m[i] * radius_[i] * radius_[i];
+        inertia_[i] = settings_.momentOfInertia(m[i], d[i]);
         maxDiameter_ = std::max(maxDiameter_, d[i]);
     }
     skin_ = settings_.neighbourSkin * maxDiameter_;

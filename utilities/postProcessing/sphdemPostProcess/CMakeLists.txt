@@ -1,0 +1,1 @@
+sphdem_application(sphdemPostProcess SOURCES sphdemPostProcess.C DEPENDS isph dem coupling functionObjects)
