@@ -1,5 +1,6 @@
 add_subdirectory(miscellaneous/sphdemDictionary)
 add_subdirectory(miscellaneous/sphdemListTimes)
+add_subdirectory(miscellaneous/checkCase)
 add_subdirectory(preProcessing/createParticles)
 add_subdirectory(preProcessing/setPorosity)
 add_subdirectory(postProcessing/sphdemToVTK)

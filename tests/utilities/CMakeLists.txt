@@ -28,3 +28,7 @@ set_tests_properties(sphdemListTimesSelection PROPERTIES LABELS utilities)
 add_test(NAME sphdemPostProcessReproducesTheRun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testSphdemPostProcess.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(sphdemPostProcessReproducesTheRun PROPERTIES LABELS utilities)
+
+# checkCase on every tutorial: createParticles' counts, a stable step, the case untouched; overlaps refused.
+add_test(NAME checkCaseOnEveryTutorial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testCheckCase.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(checkCaseOnEveryTutorial PROPERTIES LABELS utilities)

@@ -164,11 +164,12 @@ void CoupledSolver<Dim>::startOutput()
     for (const auto& s : sets_) outputSets_.push_back(&s);
     output_ = std::make_unique<ParticleOutput<Dim>>(caseDir_, time_.value());
     for (const ParticleSet<Dim>* w : walls_) output_->markStatic(w->name());
+    tOutput_ = timers_.phase("output");
+    if (args_.found("dryRun")) return;  // writes nothing
     output_->resume(time_.value(), time_.timeIndex(), outputSets_);
     std::vector<StateSet> stateSets;
     for (const auto& s : sets_) stateSets.push_back({s.name(), s.kind()});
     writeParaViewState(caseDir_, stateSets, Dim, isph_ ? isph_->spacing() : 0.0);
-    tOutput_ = timers_.phase("output");
 }
 
 template<int Dim>
@@ -259,6 +260,7 @@ template<int Dim>
 void CoupledSolver<Dim>::run()
 {
     refuseUnsteppableStart();
+    if (args_.found("dryRun")) return dryRun();
     std::cout << "Starting time loop\n\n";
     RunProgress progress(time_.progressInterval(), time_.value(), time_.timeIndex(), time_.elapsedClockTime());
     try
@@ -282,6 +284,14 @@ void CoupledSolver<Dim>::run()
 template<int Dim>
 void CoupledSolver<Dim>::step()
 {
+    advanceOneStep();
+    if (stopSignal_) time_.writeAndStop();
+    writeAndExecute();
+}
+
+template<int Dim>
+void CoupledSolver<Dim>::advanceOneStep()
+{
     if (isph_) std::cout << "Courant Number max: " << isph_->courantNumber(time_.deltaT()) << "  deltaT = " << time_.deltaT() << '\n';
     else std::cout << "deltaT = " << time_.deltaT() << '\n';
     std::cout << "Time = " << time_.timeName() << "\n\n";
@@ -293,8 +303,6 @@ void CoupledSolver<Dim>::step()
     // The next step is chosen before the write, so that a time directory holds the step an
     // uninterrupted run takes next and a restart from it continues step for step.
     chooseNextStep();
-    if (stopSignal_) time_.writeAndStop();
-    writeAndExecute();
 }
 
 template<int Dim>
@@ -376,15 +384,23 @@ void CoupledSolver<Dim>::reportGrains() const
 }
 
 template<int Dim>
+double CoupledSolver<Dim>::stableStep(const char*& limitName) const
+{
+    StepLimit limit = StepLimit::none;
+    double stable = isph_->stableDeltaT(time_.maxCo(), &limit);
+    limitName = stepLimitName(limit);
+    const double dragLimit = coupling_ ? coupling_->stableDeltaT() : std::numeric_limits<double>::max();
+    if (dragLimit < stable) stable = dragLimit, limitName = "the grains' drag on the water";
+    return stable;
+}
+
+template<int Dim>
 void CoupledSolver<Dim>::chooseNextStep()
 {
     // Grains only: the outer step stays as controlDict says, DEM sub-steps inside.
     if (!isph_) return;
-    StepLimit limit = StepLimit::none;
-    double stable = isph_->stableDeltaT(time_.maxCo(), &limit);
-    const char* limitName = stepLimitName(limit);
-    const double dragLimit = coupling_ ? coupling_->stableDeltaT() : std::numeric_limits<double>::max();
-    if (dragLimit < stable) stable = dragLimit, limitName = "the grains' drag on the water";
+    const char* limitName = nullptr;
+    const double stable = stableStep(limitName);
     // A step a thousand times below the requested one means the flow has blown up: stop cleanly
     // instead of crawling on towards NaN. (Impacts take the step down by 10-20 times; a coupled
     // run that blew up at 2 mm crawled on at 1e-4 of its first step, 150 km/s.)
@@ -399,7 +415,7 @@ void CoupledSolver<Dim>::chooseNextStep()
     }
     time_.setDeltaT(stable);
     // Said when it changes: which limit chose the step (maxCo means what it says only where it does).
-    const char* limitedBy = time_.deltaT() == stable ? limitName : "controlDict (maxDeltaT, a write time, or a growth of at most 20% a step)";
+    const char* limitedBy = time_.deltaT() == stable ? limitName : controlDictLimit;
     if (time_.adjustTimeStep() && limitedBy != lastLimit_) std::cout << "deltaT limited by " << limitedBy << '\n';
     lastLimit_ = limitedBy;
 }

@@ -53,12 +53,17 @@ private:
 
     void refuseUnsteppableStart() const;
     void step();
+    void advanceOneStep();
+    // -dryRun (CoupledSolverDryRun.C): the first steps, writing nothing, and what they say of the run.
+    void dryRun();
     void sortByCell();
     void applyOpenBoundaries();
     void advanceGrains();
     void advanceWater();
     void reportWaterStep() const;
     void reportGrains() const;
+    // The water's stable step and the limit that sets it (the flow, waves, viscosity, acceleration, drag).
+    double stableStep(const char*& limitName) const;
     void chooseNextStep();
     void writeAndExecute();
     void writeOffending(const class NonFiniteState& e) const;
@@ -95,6 +100,7 @@ private:
     double initialDeltaT_ = 0;  // the step the case asks for (a restart's first step has grown from it)
     bool warnedStep_ = false;
     const char* lastLimit_ = nullptr;  // what limited the last step (said when it changes)
+    static constexpr const char* controlDictLimit = "controlDict (maxDeltaT, a write time, or a growth of at most 20% a step)";
     bool wet_ = true;           // water left (or none was ever there)
     std::string lastWritten_;
     long startIndex_ = 0;

@@ -41,6 +41,8 @@ int main(int argc, char** argv)
     try
     {
         ArgList args("isphDem", "Stabilized ISPH water solver with DEM grains (SPH-DEM, transmissive drag model).");
+        args.addBoolOption("dryRun", "Check the case: build it, take its first steps writing nothing, and report the stable step, "
+                                     "the cost per step, the memory and the run's length (as OpenFOAM's -dry-run)");
         args.addNote("Reads the particle sets of the start time (made by createParticles) and the case\n"
                      "dictionaries; writes time directories and VTK/<set>.pvd. SIGTERM or SIGINT write the\n"
                      "current time and stop cleanly (a second one stops at once).");
