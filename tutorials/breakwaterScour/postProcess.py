@@ -121,6 +121,8 @@ for ax, (t, water) in zip(axes, picks):
     ax.set_aspect("equal")
     ax.set_ylim(-0.04, 0.45)
     ax.set_title(f"t = {t:g} s", fontsize=9)
+    ax.set_ylabel("y [m]")
+axes[-1].set_xlabel("x [m]")
 fig.colorbar(sc, ax=axes, label="|U| [m/s]", shrink=0.6)
 fig.savefig(out / "snapshots.png", dpi=100)
 

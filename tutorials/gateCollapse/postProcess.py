@@ -123,6 +123,7 @@ for ts, (xw, xb) in sorted(frames.items()):
     margin = length / 60
     ax.set_xlim(-margin, length + margin); ax.set_ylim(-margin, 0.78 * height + margin); ax.set_aspect("equal")
     ax.set_title(f"t = {ts:g} s"); ax.legend(loc="upper right", markerscale=6)
+    ax.set_xlabel("x [m]"); ax.set_ylabel("y [m]")
     fig.tight_layout(); fig.savefig(out / f"snapshot_{ts:g}.png", dpi=120); plt.close(fig)
 
 finest = results[runs[-1][0]][1]

@@ -1,5 +1,5 @@
 """Hydrostatic tank: pressure against p = rho g (H - y), the free-surface drift and the largest
-velocity at the last time; writes postProcessing/hydrostatics/ (CSV) and a PNG. The pressure error
+velocity at the last time; writes postProcessing/hydrostaticTank/ (CSV) and a PNG. The pressure error
 is the largest of its L2 over the write times from 0.1 s. With --check it exits non-zero when a
 bound of the validation is broken: pressure L2 error 1.5% of rho g H with the default
 (conservative) gradient and 2% with the corrected one (it keeps p = 0 on the top layer, half a
@@ -56,7 +56,7 @@ speed = np.max(np.linalg.norm(U, axis=1)) / np.sqrt(g * H)
 found = re.search(r"^\s*pressureGradient\s+(\w+);", (case / "system" / "fvSolution").read_text(), re.M)
 gradient = found.group(1) if found else "conservative"
 order = np.argsort(y)
-sphdemPost.write_csv(case / "postProcessing" / "hydrostatics" / "pressureProfile.csv", "y_m,p_Pa,p_exact_Pa",
+sphdemPost.write_csv(case / "postProcessing" / "hydrostaticTank" / "pressureProfile.csv", "y_m,p_Pa,p_exact_Pa",
                      [y[order], p[order], exact[order]], f"sphdem hydrostaticTank at t = {t} s; exact p = rho g (H - y)")
 print(f"{gradient} gradient, t = {t:g} s: pressure L2 error {100 * l2:.3f}% of rho g H (the largest of {len(errors)} times from 0.1 s; "
       f"median {100 * float(np.median(errors)) if errors else 100 * l2:.3f}%), surface drift {drift:.3f} dx, max |U| {100 * speed:.4f}% of sqrt(gH)")
@@ -68,7 +68,7 @@ fig, ax = plt.subplots(figsize=(5, 5))
 ax.plot(p, y, ".", ms=2, label="sphdem (every particle)")
 ax.plot(rho * g * (H - np.linspace(0, H, 50)), np.linspace(0, H, 50), "k-", label="rho g (H - y)")
 ax.set_xlabel("p [Pa]"); ax.set_ylabel("y [m]"); ax.legend(); ax.set_title(f"hydrostatic tank, t = {t:g} s")
-fig.tight_layout(); fig.savefig(case / "postProcessing" / "hydrostatics" / "pressureProfile.png", dpi=100)
+fig.tight_layout(); fig.savefig(case / "postProcessing" / "hydrostaticTank" / "pressureProfile.png", dpi=100)
 
 
 def measured(name):

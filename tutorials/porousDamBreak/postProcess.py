@@ -86,5 +86,5 @@ for ax in axes[-1]:
 for ax in axes[:, 0]:
     ax.set_ylabel("free surface [m]")
 fig.tight_layout()
-fig.savefig(here / "porousDamBreak.png", dpi=100)
-print(f"wrote postProcessing/porousDamBreak/ and {here / 'porousDamBreak.png'}")
+fig.savefig(here / "postProcessing" / "porousDamBreak" / "porousDamBreak.png", dpi=100)
+print(f"wrote {here / 'postProcessing' / 'porousDamBreak'}/ (the CSVs and porousDamBreak.png)")

@@ -46,14 +46,14 @@ void writeParaViewState(const fs::path& caseDir, const std::vector<StateSet>& se
                    << "spheres.ScaleFactor = 1.0  # the unit sphere has diameter 1: spheres of diameter d\n"
                    << "spheres.GlyphMode = 'All Points'\n"
                    << "shown = Show(spheres, view)\n"
-                   << "ColorBy(shown, None)\n"
+                   << "shown.ColorArrayName = ['POINTS', '']  # solid colour (ColorBy(shown, None) fails in ParaView 5.11)\n"
                    << "shown.DiffuseColor = [0.55, 0.35, 0.2]\n"
                    << "shown.AmbientColor = [0.55, 0.35, 0.2]\n";
                 break;
             case ParticleKind::wall:
                 py << "shown = Show(" << var << ", view)\n"
                    << "shown.SetRepresentationType('Points')\n"
-                   << "ColorBy(shown, None)\n"
+                   << "shown.ColorArrayName = ['POINTS', '']  # solid colour (ColorBy(shown, None) fails in ParaView 5.11)\n"
                    << "shown.DiffuseColor = [0.6, 0.6, 0.6]\n"
                    << "shown.AmbientColor = [0.6, 0.6, 0.6]\n"
                    << "shown.Opacity = 0.3\n";

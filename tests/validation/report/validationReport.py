@@ -189,31 +189,33 @@ def study_section(study, data, out):
 
 
 def plot(study, results, path):
-    """Log-log plot of the study's plotted errors (and self-convergence) against wall time."""
+    """Log-log plots of the study's plotted errors (and self-convergence) against wall time, one
+    panel per unit, so that errors of different units never share an axis."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4))
-    drawn = False
     names = list(study.plot) + [m["quantity"] for m in results[0]["measures"] if "largest difference" in m["quantity"]]
+    curves = {}  # unit -> [(name, points)]
     for name in names:
         points = [(r["wall"], abs(m["value"]), r["label"]) for r in results for m in r["measures"]
                   if m["quantity"] == name and m["value"] != 0]
-        if len(points) < 2:
-            continue
-        wall, error, labels = zip(*points)
-        ax.loglog(wall, error, "o-", label=name)
-        for w, e, label in points:
-            ax.annotate(label, (w, e), textcoords="offset points", xytext=(4, 4), fontsize=7)
-        drawn = True
-    if not drawn:
-        plt.close(fig)
+        units = {m["unit"] for r in results for m in r["measures"] if m["quantity"] == name}
+        if len(points) >= 2:
+            curves.setdefault(units.pop() if units else "", []).append((name, points))
+    if not curves:
         return False
-    ax.set_xlabel("wall time [s] (2 cores)")
-    ax.set_ylabel("error (relative, or in the unit of its table row)")
-    ax.set_title(study.title, fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
+    fig, axes = plt.subplots(1, len(curves), figsize=(6 * len(curves), 4), squeeze=False)
+    for ax, (unit, drawn) in zip(axes[0], curves.items()):
+        for name, points in drawn:
+            wall, error, _ = zip(*points)
+            ax.loglog(wall, error, "o-", label=name)
+            for w, e, label in points:
+                ax.annotate(label, (w, e), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        ax.set_xlabel("wall time [s] (2 cores)")
+        ax.set_ylabel("relative error [-]" if unit in ("", "relative") else f"error [{unit}]")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(study.title, fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
