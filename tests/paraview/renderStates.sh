@@ -11,13 +11,14 @@ found=0
 while IFS= read -r state; do
     found=1
     name=$(basename "$case")$(dirname "${state#"$case"}" | sed 's|/VTK$||; s|/|_|g')
-    # xvfb-run -a can race another test for a display number: a fresh one, up to three times.
-    for attempt in 1 2 3; do
+    # pvpython sometimes finds the virtual X server not ready ("bad X server connection"; about one
+    # start in three while other tests run): a fresh server, up to five times.
+    for attempt in 1 2 3 4 5; do
         if PYTHONPATH="$prefix/usr/lib/python3/dist-packages" xvfb-run -n $((100 + RANDOM % 5000)) -s "-screen 0 1024x768x24" \
             "$prefix/usr/bin/pvpython" --force-offscreen-rendering "$here/screenshot.py" "$state" "$shots/$name.png" > "$shots/$name.log" 2>&1; then
             break
         fi
-        grep -q "bad X server connection" "$shots/$name.log" && [ "$attempt" -lt 3 ] && continue
+        grep -q "bad X server connection" "$shots/$name.log" && [ "$attempt" -lt 5 ] && { sleep 1; continue; }
         echo "ParaView could not render $state:" >&2
         grep -v '^ *[0-9]* *0x' "$shots/$name.log" | tail -8 >&2
         exit 1

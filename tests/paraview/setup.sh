@@ -18,6 +18,7 @@ if [ -n "$missing" ]; then
 fi
 download=$(mktemp -d)
 trap 'rm -rf "$download"' EXIT
+chmod 777 "$download"  # apt-get download writes as the _apt user
 (cd "$download" && apt-get download -qq python3-paraview > /dev/null) || { echo "apt-get download python3-paraview failed" >&2; exit 1; }
 mkdir -p "$prefix" && dpkg -x "$download"/python3-paraview_*.deb "$prefix" || exit 1
 [ -x "$prefix/usr/bin/pvpython" ] || { echo "python3-paraview holds no usr/bin/pvpython" >&2; exit 1; }
