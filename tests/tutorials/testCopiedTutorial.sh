@@ -4,11 +4,8 @@
 # non-zero, and Allclean deletes nothing; with it, a step that fails (a bad dictionary entry, a
 # post-processing script that fails) makes Allrun exit non-zero. The copy that runs to the end
 # is tutorial_damBreak (tests/runCase.sh).
-set -u
 project=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
+. "$(dirname "$0")/../common/ShellTestFunctions"
 
 cp -r "$project/tutorials/damBreak" "$work/myCase"
 mkdir -p "$work/myCase/0/water"   # stands for a time directory the user made

@@ -2,11 +2,8 @@
 # testCheckCase.sh <project dir>: checkCase on every tutorial prints the particle counts that
 # createParticles makes (run apart, on a copy), a stable step with its limit, and leaves the
 # tutorial as it was; a case with overlapping fluid regions is refused, naming them.
-set -u
 project=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
+. "$(dirname "$0")/../common/ShellTestFunctions"
 . "$project/etc/bashrc"
 export OMP_NUM_THREADS=1
 n=0

@@ -1,11 +1,8 @@
 #!/bin/bash
 # testSphdemListTimes.sh <sphdemListTimes>: the listing and removal of time directories on a case
 # of known times, as foamListTimes does them.
-set -u
 list=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
+. "$(dirname "$0")/../common/ShellTestFunctions"
 expect() { # expect "<wanted output>" args...
     local wanted=$1; shift
     local got

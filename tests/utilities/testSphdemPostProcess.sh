@@ -5,11 +5,8 @@
 # sphdemPostProcess over the written times must give the same rows byte for byte (positions,
 # velocities, spins and porosities read back exactly, the rotational energy from the DEM's moments
 # of inertia). -func chooses objects; a forces object, which needs the solver's step, is refused.
-set -u
 project=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
+. "$(dirname "$0")/../common/ShellTestFunctions"
 . "$project/etc/bashrc"
 cp -r "$project/tutorials/gateCollapse" "$work/case"
 cd "$work/case" || exit 1
