@@ -106,10 +106,16 @@ def mutate(case, file, action, argument):
         data[at:at + int(count)] = random.Random(file).randbytes(int(count))
         path.write_bytes(bytes(data))
         return 0
+    if action == "uniform":  # every value of a native field set to one: an ascii N{value} body
+        data = path.read_bytes()
+        close = data.index(b"}", data.index(b"FoamFile")) + 1
+        count = re.match(rb"(?:\s|//[^\n]*)*(\d+)", data[close:]).group(1).decode()  # past the banner comment
+        path.write_text(data[:close].decode().replace("binary", "ascii") + f"\n\n{count}{{{argument}}}\n")
+        return 0
     if action == "delete":
         path.unlink()
         return 0
-    sys.exit(f"corpus: unknown action '{action}' (valid: set remove rename replace truncate garbage scramble delete)")
+    sys.exit(f"corpus: unknown action '{action}' (valid: set remove rename replace truncate garbage scramble uniform delete)")
 
 
 def check(name, program, file, line, expected, status, out, before, after):

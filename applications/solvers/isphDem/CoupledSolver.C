@@ -231,6 +231,7 @@ void CoupledSolver<Dim>::refuseUnsteppableStart() const
     if (!isph_) return;
     StepLimit limit = StepLimit::none;
     const double stable = isph_->stableDeltaT(time_.maxCo(), &limit);
+    refuseStepFarBelowStable(stable);
     if (stable >= 1e-3 * initialDeltaT_) return;
     const std::string step = " makes the stable time step " + numberText(stable) + " s, below a thousandth of deltaT "
                              + numberText(initialDeltaT_) + " s in system/controlDict";
@@ -245,15 +246,33 @@ void CoupledSolver<Dim>::refuseUnsteppableStart() const
         throw FatalError(file, line, "entry 'nu': a viscosity of " + numberText(isphSettings_.nu) + " m^2/s" + step
                                          + ": expected the kinematic viscosity of the water (1e-6 m^2/s)");
     }
-    if (limit == StepLimit::acceleration)
+    if (limit == StepLimit::acceleration || limit == StepLimit::waveCourant)
     {
+        // The acceleration bound, or the surface waves' speed sqrt(g depth): both from g.
         const auto [file, line] = entryOf("constant/g", "value");
-        throw FatalError(file, line, "entry 'value': a gravity of " + numberText(isphSettings_.gravity.stableNorm()) + " m/s^2" + step
-                                         + ": expected the gravity of a water flow (9.81 m/s^2)");
+        throw FatalError(file, line, "entry 'value': a gravity of " + numberText(isphSettings_.gravity.stableNorm()) + " m/s^2"
+                                         + (limit == StepLimit::waveCourant ? " (through the surface waves' speed)" : "") + step
+                                         + ": expected the gravity of a water flow (9.81 m/s^2), or a deltaT nearer the stable step");
     }
     throw FatalError((time_.timePath() / water_->name() / "U").string(), 0,
                      "the water's fastest particle moves at " + numberText(isph_->maxSpeed()) + " m/s, which" + step
                          + ": expected the speeds of a water flow (createParticlesDict: velocity)");
+}
+
+template<int Dim>
+void CoupledSolver<Dim>::refuseStepFarBelowStable(double stable) const
+{
+    // The density-invariance term corrects a fraction densityRelaxation of the density error in
+    // every step, whatever its length: a fixed step far below the stable one turns that into a
+    // kick (still water restarted with deltaT 1e-9 s reached 130 m/s in two steps).
+    if (time_.adjustTimeStep() || isphSettings_.densityRelaxation == 0 || time_.deltaT() >= 1e-3 * stable) return;
+    const fs::path file = caseDir_ / "system" / "controlDict";
+    throw FatalError(file.string(), time_.controlDict().find("deltaT")->line,
+                     "entry 'deltaT': a fixed step of " + numberText(time_.deltaT()) + " s is below a thousandth of the stable step "
+                         + numberText(stable) + " s: the density relaxation (system/fvSolution ISPH densityRelaxation "
+                         + numberText(isphSettings_.densityRelaxation)
+                         + ") corrects the density error within one step, so steps this short kick the water. Expected adjustTimeStep yes, "
+                           "a step within a thousand times the stable one, or densityRelaxation 0");
 }
 
 template<int Dim>

@@ -52,6 +52,7 @@ private:
     void startEnergyGuard();
 
     void refuseUnsteppableStart() const;
+    void refuseStepFarBelowStable(double stable) const;
     void step();
     void advanceOneStep();
     // -dryRun (CoupledSolverDryRun.C): the first steps, writing nothing, and what they say of the run.

@@ -86,8 +86,10 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     h_ = settings.kernel.smoothingLengthRatio * dx_;
     support_ = supportRatio(settings.kernel.kernel) * h_;
     refuseCoincidentWater();
-    // The Courant number logged before the first step: a restarted run's water already moves.
+    // The Courant number logged before the first step (a restarted run's water already moves),
+    // and the stable step the start is checked against.
     for (const Vector<Dim>& v : fluid.template field<Vector<Dim>>("U")) maxSpeed_ = std::max(maxSpeed_, v.norm());
+    updateWaveSpeed(fluid.position());
     n0_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) { return latticeNumberDensity<Dim>(k, dx_, support_); });
     eta2_ = isph::laplacianEta2 * h_ * h_;
     laplacianScale_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) {

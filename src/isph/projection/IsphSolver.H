@@ -182,7 +182,7 @@ private:
     void pressuresFromSolution();
     void measurePressureNoise();
     void liftPinnedClusters();
-    void updateWaveSpeed();
+    void updateWaveSpeed(const std::vector<Vector<Dim>>& positions);
     void refuseNonFiniteState(double dt);
     // Throws NonFiniteState: "<n> water particle(s) of set 'w' have a non-finite <what> the step
     // of <dt> s, the first id <id> at (<its position in positions>)".

@@ -58,19 +58,19 @@ void IsphSolver<Dim>::finishStep(double dt)
         x[i] = xOld_[i] + dt * u[i] + shift_[i];
         if (settings_.periodicDomain) settings_.periodicDomain->wrap(x[i]);
     }
-    updateWaveSpeed();
+    updateWaveSpeed(*f_.x);
     refuseNonFiniteState(dt);
 }
 
 template<int Dim>
-void IsphSolver<Dim>::updateWaveSpeed()
+void IsphSolver<Dim>::updateWaveSpeed(const std::vector<Vector<Dim>>& positions)
 {
     // The depth of the water along gravity, for the speed sqrt(g depth) of its surface waves.
     const Vector<Dim>& g = settings_.gravity;
-    const double gn = g.norm();
+    const double gn = g.stableNorm();  // finite for |g| up to 1e308
     if (!(gn > 0)) return;
     double lo = std::numeric_limits<double>::max(), hi = -lo;
-    for (const Vector<Dim>& x : *f_.x)
+    for (const Vector<Dim>& x : positions)
     {
         const double z = -x.dot(g) / gn;
         lo = std::min(lo, z);
