@@ -14,6 +14,7 @@ if [ -n "$missing" ]; then
         echo "ParaView is not set up: run as root, or: sudo apt-get install -y --no-install-recommends $missing" >&2
         exit 1
     fi
+    apt-get update -qq
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing > /dev/null || exit 1
 fi
 download=$(mktemp -d)
