@@ -14,9 +14,13 @@ add_test(NAME scourProfileKnownBed
          COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_scourProfile.py ${PROJECT_SOURCE_DIR}/utilities/postProcessing/scourProfile/scourProfile)
 set_tests_properties(scourProfileKnownBed PROPERTIES LABELS utilities)
 
-# Every installed program: -help, -version, an unknown option refused (Allwmake installs before ctest).
+# Every program: -help, -version, an unknown option refused (the Python ones as configured for install).
 add_test(NAME everyProgramHelpAndVersion
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testEveryProgram.sh ${CMAKE_INSTALL_PREFIX}/bin)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testEveryProgram.sh
+                 $<TARGET_FILE:createParticles> $<TARGET_FILE:setPorosity> $<TARGET_FILE:isphDem> $<TARGET_FILE:sphdemDictionary>
+                 $<TARGET_FILE:sphdemListTimes> $<TARGET_FILE:sphdemToVTK> $<TARGET_FILE:sphdemPostProcess>
+                 ${PROJECT_BINARY_DIR}/utilities/postProcessing/scourProfile/scourProfile
+                 ${PROJECT_BINARY_DIR}/utilities/miscellaneous/checkCase/checkCase)
 set_tests_properties(everyProgramHelpAndVersion PROPERTIES LABELS utilities)
 
 # sphdemListTimes on a case of known times: order, selection, -withZero, -rm, errors.
