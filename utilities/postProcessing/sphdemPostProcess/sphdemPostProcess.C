@@ -14,13 +14,13 @@
 #include "projection/IsphSettings.H"
 #include "runTimeSelection/RunTimeSelection.H"
 #include "profiling/PhaseTimers.H"
+#include "grains/Spin.H"
 #include "solver/DemSettings.H"
 #include "time/TimeSelector.H"
 
 #include <chrono>
 #include <iostream>
 #include <memory>
-#include <type_traits>
 
 using namespace sphdem;
 namespace fs = std::filesystem;
@@ -83,18 +83,11 @@ void describeGrains(const fs::path& caseDir, RunState<Dim>& state)
     const DemSettings<Dim> dem = DemSettings<Dim>::read(caseDir);
     const ParticleSet<Dim>& grains = *state.grains;
     state.grainRotationalEnergy = [dem, &grains] {
-        using Spin = std::conditional_t<Dim == 2, scalar, Vector3>;
-        const auto& w = grains.template field<Spin>("omega");
+        const auto& w = grains.template field<Spin<Dim>>("omega");
         const auto& m = grains.template field<scalar>("mass");
         const auto& d = grains.template field<scalar>("d");
         double e = 0;
-        for (std::size_t i = 0; i < w.size(); ++i)
-        {
-            double w2;
-            if constexpr (Dim == 2) w2 = w[i] * w[i];
-            else w2 = w[i].squaredNorm();
-            e += 0.5 * dem.momentOfInertia(m[i], d[i]) * w2;
-        }
+        for (std::size_t i = 0; i < w.size(); ++i) e += 0.5 * dem.momentOfInertia(m[i], d[i]) * spinNorm(w[i]) * spinNorm(w[i]);
         return e;
     };
 }
