@@ -11,7 +11,7 @@ from pathlib import Path
 
 import os
 # The sphdem tree: from RunFunctions (also for a copy of the tutorial elsewhere), else two levels up.
-project = Path(os.environ.get("SPHDEM_PROJECT_DIR", Path(__file__).resolve().parents[2]))
+project = Path(os.environ["SPHDEM_PROJECT_DIR"]) if "SPHDEM_PROJECT_DIR" in os.environ else Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import numpy as np
 import sphdemPost

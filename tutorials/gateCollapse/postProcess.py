@@ -21,7 +21,7 @@ import re
 import sys
 from pathlib import Path
 
-project = Path(os.environ.get("SPHDEM_PROJECT_DIR", Path(__file__).resolve().parents[2]))
+project = Path(os.environ["SPHDEM_PROJECT_DIR"]) if "SPHDEM_PROJECT_DIR" in os.environ else Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(project / "utilities" / "postProcessing"))
 import numpy as np  # noqa: E402
 import matplotlib  # noqa: E402
