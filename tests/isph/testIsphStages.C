@@ -218,6 +218,43 @@ TEST(IsphStages, CorrectedGradientOfALinearPressure)
     for (const Vector2& u : water.field<Vector2>("U")) EXPECT_NEAR((u + dt / rho * G).norm(), 0.0, 1e-9 * dt / rho * G.norm());
 }
 
+// The conservative gradient and the divergence it is the adjoint of are exact, on a lattice, for
+// linear fields: a block in linear motion u = A x with a linear pressure, at particles whose
+// support the block fills. Bound 1e-3 relative: the predicted positions are the lattice deformed
+// by dt A (1e-4 here); the sums without their lattice normalisation are 2.6% weak (h = 1.3 dx).
+TEST(IsphStages, ConservativeGradientAndItsDivergenceOfLinearFields)
+{
+    const int n = 14;
+    ParticleSet<2> water = periodicWater(n, dx, rho);
+    IsphSettings<2> settings = periodicSettings(n, dx, rho, 0, Vector2::Zero());
+    settings.periodicDomain.reset();  // a free block
+    settings.densityRelaxation = 0;
+    ASSERT_EQ(settings.pressureGradient, PressureGradient::conservative) << "the default";
+    Tensor<2> A;
+    A << 0.6, -0.3, 0.5, 0.4;  // [1/s]: divergence 1 / s
+    for (std::size_t i = 0; i < water.size(); ++i) water.field<Vector2>("U")[i] = A * water.position()[i];
+    PhaseTimers timers;
+    IsphSolver<2> solver(water, nullptr, settings, tightPcg(), timers);
+    toFreeSurface(solver);
+    solver.assemblePressure(dt);
+    const Vector2 G(2e3, -5e3);
+    for (std::size_t i = 0; i < water.size(); ++i) water.field<scalar>("p")[i] = 1e4 + G.dot(water.position()[i]);
+    solver.applyPressureGradient(dt);
+    const double inner = solver.supportRadius(), outer = n * dx - inner;
+    std::size_t checked = 0;
+    for (std::size_t i = 0; i < water.size(); ++i)
+    {
+        const Vector2 x = water.position()[i];
+        if (x.minCoeff() < inner || x.maxCoeff() > outer) continue;
+        const double divergence = -solver.pressureRhs()[solver.pressureRow(i)] * dt / rho;  // rhs = -rho0 div u* / dt
+        EXPECT_NEAR(divergence, A.trace(), 1e-3 * A.trace()) << "at " << x.transpose() / dx << " dx";
+        const Vector2 gradP = (solver.predictedVelocity()[i] - water.field<Vector2>("U")[i]) * rho / dt;
+        EXPECT_NEAR((gradP - G).norm(), 0.0, 1e-3 * G.norm()) << "at " << x.transpose() / dx << " dx";
+        ++checked;
+    }
+    EXPECT_GE(checked, std::size_t(36));
+}
+
 // On a perfect periodic lattice the concentration gradient vanishes by symmetry: no particle is
 // shifted (round-off: 1e-12 of a spacing; a shift of a bias would be of order 0.1 dx).
 TEST(IsphStages, ShiftingOfAPerfectLatticeIsZero)

@@ -142,8 +142,9 @@ template<int Dim>
 template<class WallTerm>
 Vector<Dim> IsphSolver<Dim>::conservativeGradient(std::size_t i, double dt, WallTerm&& onWall) const
 {
-    // grad p_i = sum_j V (p_i + p_j) gradW_ij over water and walls: the negative adjoint of the
-    // divergence sum_j V (u_j - u_i).gradW_ij of the pressure equation, so the projection can only
+    // grad p_i = c sum_j V (p_i + p_j) gradW_ij over water and walls: the negative adjoint of the
+    // divergence c sum_j V (u_j - u_i).gradW_ij of the pressure equation (c = gradientScale_, which
+    // makes both exact on the lattice), so the projection can only
     // take kinetic energy out of the flow, and every pair pushes apart (p >= 0). A wall particle
     // carries the ghost pressure of the projection's wall condition, p_w = p_i + (x_w - x_i).grad_t p
     // - rho0/dt (u*.n)(n.(x_i - x_w)), with the tangential gradient grad_t p from the corrected one:
@@ -167,7 +168,7 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(std::size_t i, double dt, Wall
             const double k = porous() ? kappa_[i] : 1.0;  // porous: kappa dp/dn stops u*.n
             pj = walls_.ghostPressure(p[i], r, corrected, rho0 / (k * dt), uStar_[i], j - nf);
         }
-        const Vector<Dim> term = Vj * (p[i] + pj) * supportPairs_.gradFactor[q] * r;
+        const Vector<Dim> term = gradientScale_ * Vj * (p[i] + pj) * supportPairs_.gradFactor[q] * r;
         gradP += term;
         if (j >= nf) onWall(j - nf, term);
     }

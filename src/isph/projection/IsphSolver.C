@@ -23,18 +23,24 @@ double latticeNumberDensity(const Kernel& kernel, double dx, double support)
     forEachLatticeOffset<Dim>(dx, support, [&](const Vector<Dim>& r) { n += kernel.W(r.norm()); });
     return n;
 }
-// The diagonal of the Laplacian's row on an undisturbed lattice, sum 2 V |dW/dr| r / (r^2 + eta^2)
-// times the normalisation `scale`: the weight of a full support.
-template<int Dim, class Kernel>
-double latticeDiagonal(const Kernel& kernel, double dx, double support, double eta2, double scale)
+// sum over the neighbours of an undisturbed lattice at spacing dx of V radial(r), r = |x_j - x_i|.
+template<int Dim, class Radial>
+double latticeRadialSum(double dx, double support, Radial&& radial)
 {
     const double V = std::pow(dx, Dim);
     double sum = 0;
     forEachLatticeOffset<Dim>(dx, support, [&](const Vector<Dim>& r) {
         const double rn = r.norm();
-        if (rn > 0 && rn < support) sum -= scale * 2 * V * kernel.dWdr(rn) * rn / (rn * rn + eta2);
+        if (rn > 0 && rn < support) sum += V * radial(rn);
     });
     return sum;
+}
+// The diagonal of the Laplacian's row on an undisturbed lattice, sum 2 V |dW/dr| r / (r^2 + eta^2)
+// times the normalisation `scale`: the weight of a full support.
+template<int Dim, class Kernel>
+double latticeDiagonal(const Kernel& kernel, double dx, double support, double eta2, double scale)
+{
+    return latticeRadialSum<Dim>(dx, support, [&](double r) { return -scale * 2 * kernel.dWdr(r) * r / (r * r + eta2); });
 }
 // Morris' Laplacian sum 2V (f_i - f_j) r.gradW/(r^2 + eta^2) applied to |x|^2 on an undisturbed
 // lattice, divided into the exact 2 Dim: the factor that makes the operator exact there (at
@@ -42,13 +48,19 @@ double latticeDiagonal(const Kernel& kernel, double dx, double support, double e
 template<int Dim, class Kernel>
 double laplacianNormalisation(const Kernel& kernel, double dx, double support, double eta2)
 {
-    const double V = std::pow(dx, Dim);
-    double sum = 0;
-    forEachLatticeOffset<Dim>(dx, support, [&](const Vector<Dim>& r) {
-        const double rn = r.norm();
-        if (rn > 0 && rn < support) sum -= 2 * V * kernel.dWdr(rn) * rn * rn * rn / (rn * rn + eta2);
-    });
-    return 2.0 * Dim / sum;
+    return 2.0 * Dim / latticeRadialSum<Dim>(dx, support, [&](double r) { return -2 * kernel.dWdr(r) * r * r * r / (r * r + eta2); });
+}
+// The SPH gradient sum V (f_j - f_i) gradW, of the divergence and of the conservative gradient,
+// applied to x on an undisturbed lattice (the trace of -sum V r (x) gradW over Dim), divided into
+// the exact 1: the factor that makes both exact there, as laplacianNormalisation does for the
+// Laplacian. At h = 1.3 dx with the Wendland C2 kernel the sum is 2.6% weak, so the projection
+// saw 2.6% less divergence and pushed back with a 2.6% weaker gradient: measured in the still
+// tank as a pressure up to 1.49% of rho g H off its depth's (0.89% with the factor), and in a
+// porous bed as a gradient 3.4% above rho g (0.7%).
+template<int Dim, class Kernel>
+double gradientNormalisation(const Kernel& kernel, double dx, double support)
+{
+    return Dim / latticeRadialSum<Dim>(dx, support, [&](double r) { return -kernel.dWdr(r) * r; });
 }
 }  // namespace
 
@@ -99,6 +111,8 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
         return latticeDiagonal<Dim>(k, dx_, support_, eta2_, laplacianScale_);
     });
     hardSurface_ = settings.pressureGradient == PressureGradient::corrected;
+    if (!hardSurface_)
+        gradientScale_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) { return gradientNormalisation<Dim>(k, dx_, support_); });
     shiftW0_ = withKernel<Dim>(settings.kernel.kernel, h_, [&](const auto& k) { return k.W(dx_); });
 }
 

@@ -246,6 +246,9 @@ private:
     bool hardSurface_ = false;
     double latticeDiagonal_ = 0;
     std::vector<double> missingSupport_;
+    // The conservative gradient and its adjoint divergence, normalised on the lattice (1 with the
+    // corrected gradient, whose runs stay as they were).
+    double gradientScale_ = 1;
     std::vector<char> givenZero_;  // per particle: p = 0 given (a hard surface, a pinned particle)
     std::vector<char> pinned_;     // per cluster: touches no free surface, one particle pinned
     ConcurrentUnionFind clusters_;

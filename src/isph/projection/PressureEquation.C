@@ -148,6 +148,7 @@ void IsphSolver<Dim>::fillPressureRow(std::size_t i, double dt, std::vector<std:
         matrix_.valuePtr()[offset + long(k)] = row[k].second;
     }
     // Moving grains: div(eps u) = -d eps/dt (water leaves where grains gather).
+    divergence *= gradientScale_;
     if (in_.porosityRate) divergence += (*in_.porosityRate)[i];
     const double source = divergence / dt + (porousWater ? eps[i] : 1.0) * settings_.densityRelaxation * densityError(i) / (dt * dt);
     rhs_[ri] = -rho0 * source + wallFlux - givenFlux;
