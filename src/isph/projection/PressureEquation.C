@@ -147,8 +147,8 @@ void IsphSolver<Dim>::fillPressureRow(std::size_t i, double dt, std::vector<std:
         matrix_.innerIndexPtr()[offset + long(k)] = row[k].first;
         matrix_.valuePtr()[offset + long(k)] = row[k].second;
     }
+    divergence *= gradientScale_;  // the SPH sum's lattice normalisation (the gradient's adjoint)
     // Moving grains: div(eps u) = -d eps/dt (water leaves where grains gather).
-    divergence *= gradientScale_;
     if (in_.porosityRate) divergence += (*in_.porosityRate)[i];
     const double source = divergence / dt + (porousWater ? eps[i] : 1.0) * settings_.densityRelaxation * densityError(i) / (dt * dt);
     rhs_[ri] = -rho0 * source + wallFlux - givenFlux;
