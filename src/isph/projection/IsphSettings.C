@@ -32,7 +32,7 @@ IsphSettings<Dim> IsphSettings<Dim>::read(const fs::path& caseDir)
             "pressureGradient", PressureGradient::conservative);
         s.shiftingCoefficient = isph->getCheckedOrDefault<double>("shiftingCoefficient", s.shiftingCoefficient,
                                                                   [](double a) { return a >= 0 && a <= 10; }, "a coefficient in [0, 10] (0: no shifting)");
-        s.maxWaveCourant = isph->getCheckedOrDefault<double>("maxWaveCo", s.maxWaveCourant, [](double c) { return c > 0 && c <= 1; },
+        s.maxWaveCourant = isph->getCheckedOrDefault<double>("maxWaveCo", defaultMaxWaveCourant(s.pressureGradient), [](double c) { return c > 0 && c <= 1; },
                                                              "a Courant number in (0, 1] (flow plus surface-wave speed)");
         isph->warnUnknownKeys({"densityRelaxation", "freeSurfaceThreshold", "wallCondition", "shiftingCoefficient", "pressureGradient",
                                "maxWaveCo"});

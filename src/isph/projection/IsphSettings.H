@@ -44,10 +44,14 @@ struct IsphSettings
     // surface; A = shiftingCoefficient, 0 switches it off.
     double shiftingCoefficient = 2;
     // The Courant number of the flow speed plus the surface-wave speed sqrt(g depth), a bound on
-    // the step besides controlDict's maxCo (on the flow speed alone): the free surface moves
-    // explicitly. Measured on a still tank (40 particles deep, h = 1.3 dx): 0.2 and above let a
-    // sloshing mode grow, 0.1 damps it (velocities fall to 2e-5 m/s over 1 s).
-    double maxWaveCourant = 0.1;
+    // the step besides controlDict's maxCo (which bounds it too): the free surface moves
+    // explicitly. Measured on a still tank (40 particles deep, h = 1.3 dx), maxCo and this set
+    // alike: with `corrected`'s hard surface (p = 0 on the flagged particles) 0.2 lets a sloshing
+    // mode grow (max |U| 0.0017% of sqrt(gH) at 0.1, 0.24% at 0.2, 22% at 0.4 after 1 s); the
+    // missing support's condition of `conservative` is continuous, and 0.4 moves it no more than
+    // 0.1 does. Hence the default: 0.1 for `corrected`, no bound of its own (1) otherwise.
+    double maxWaveCourant = 1;
+    static double defaultMaxWaveCourant(PressureGradient gradient) { return gradient == PressureGradient::corrected ? 0.1 : 1; }
     std::optional<Domain<Dim>> periodicDomain;
     Vector<Dim> meanPressureGradient = Vector<Dim>::Zero();
 

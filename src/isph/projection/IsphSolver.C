@@ -353,7 +353,7 @@ double IsphSolver<Dim>::stableDeltaT(double maxCo, StepLimit* limit) const
     };
     if (maxSpeed_ > 0) bound(maxCo * h_ / maxSpeed_, StepLimit::flowCourant);
     // The free surface moves explicitly, so its fastest gravity waves, sqrt(g depth), bound the
-    // step too (IsphSettings::maxWaveCourant says why 0.1), never above maxCo.
+    // step too, at maxCo or below (IsphSettings::maxWaveCourant says when below).
     if (waveSpeed_ > 0) bound(std::min(maxCo, settings_.maxWaveCourant) * h_ / (maxSpeed_ + waveSpeed_), StepLimit::waveCourant);
     if (settings_.nu > 0) bound(isph::viscousStepFactor * h_ * h_ / (settings_.nu * maxViscosityFactor_), StepLimit::viscous);
     const double a = std::max(maxAcceleration_, settings_.gravity.stableNorm());  // finite for |g| up to 1e308
