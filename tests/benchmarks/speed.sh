@@ -24,22 +24,23 @@ trap 'rm -rf "$work"' EXIT
 
 # The baseline: its sources at that commit, its solver and pre-processor built in Release.
 base=$project/build/speedBaseline/$(git -C "$project" rev-parse --short "$baseline")
-if [ ! -x "$base/build/applications/solvers/isphDem/isphDem" ]; then
+baseSolver=$base/build/applications/solvers/isphDem/isphDem
+baseCreateParticles=$base/build/utilities/preProcessing/createParticles/createParticles
+if [ ! -x "$baseSolver" ]; then
     echo "building $baseline in $base (once)" >&2
     rm -rf "$base" && mkdir -p "$base/src"
     git -C "$project" archive "$baseline" | tar -x -C "$base/src"
     cmake -S "$base/src" -B "$base/build" -DCMAKE_BUILD_TYPE=Release > "$base/log.cmake"
     cmake --build "$base/build" -j "$(nproc)" --target isphDem createParticles > "$base/log.build"
 fi
-baseBin() { find "$base/build" -type f -name "$1" -perm -u+x | head -1; }
 # Its libraries from its own build tree (an LD_LIBRARY_PATH to this tree's would time this tree twice).
-ldd "$(baseBin isphDem)" | grep -q "$base/build" || { echo "the baseline's isphDem does not load its own libraries" >&2; exit 1; }
+ldd "$baseSolver" | grep -q "$base/build" || { echo "the baseline's isphDem does not load its own libraries" >&2; exit 1; }
 
 # caseCopy version tutorial dir: a copy of that version's tutorial, its particles made.
 caseCopy()
 {
     local sources=$project createParticles=$bin/createParticles
-    [ "$1" = baseline ] && { sources=$base/src; createParticles=$(baseBin createParticles); }
+    [ "$1" = baseline ] && { sources=$base/src; createParticles=$baseCreateParticles; }
     cp -r "$sources/tutorials/$2" "$3"
     ( cd "$3" && shift 3 && while [ $# -gt 0 ]; do "$bin/sphdemDictionary" "$1" -entry "$2" -set "$3" > /dev/null; shift 3; done
       "$createParticles" > log.createParticles 2>&1 ) || { echo "createParticles failed in $3" >&2; exit 1; }
@@ -49,7 +50,7 @@ caseCopy()
 timedRun()
 {
     local solver=$bin/isphDem start end
-    [ "$1" = baseline ] && solver=$(baseBin isphDem)
+    [ "$1" = baseline ] && solver=$baseSolver
     ( cd "$2" && rm -rf [0-9]*.[0-9]* [1-9]* postProcessing
       start=$(date +%s.%N)
       OMP_NUM_THREADS=$3 "$solver" > log.isphDem 2>&1 || { echo "isphDem failed in $2" >&2; exit 1; }
