@@ -56,6 +56,11 @@ def latest(case, particle_set):
     return list(series(case, particle_set))[-1]
 
 
+def mechanical_energy(water, g=9.81, up=1):
+    """The water's kinetic plus potential energy (per metre in 2D), the height along axis up."""
+    return np.sum(water["mass"] * (0.5 * np.sum(water["U"] ** 2, axis=1) + g * water["position"][:, up]))
+
+
 def function_object(case, name):
     """The columns of a function object by their header's names (with "Time"), over all its
     start-time folders (a restarted run writes a new one; where they overlap the later wins)."""

@@ -42,11 +42,7 @@ for y, p in zip(heights, pressures):
           f"largest jump between samples {jump:.3f}, peak {np.max(pw):.3f} at tau {t[np.argmax(pw)]:.3f}")
 peak = np.nanmax(pressures[0])
 
-energy = []
-for t, water in sphdemPost.series(case, "water"):
-    m, u, x = water["mass"], water["U"], water["position"]
-    energy.append((t, np.sum(m * (0.5 * np.sum(u * u, axis=1) + g * x[:, 1]))))
-times, E = np.array(energy).T
+times, E = np.array([(t, sphdemPost.mechanical_energy(water, g)) for t, water in sphdemPost.series(case, "water")]).T
 release = rho * g * L * H * H / 2
 rise = np.max(E - np.minimum.accumulate(E)) / release
 print(f"energy {E[0]:.2f} J/m at 0, {E[-1]:.2f} at {times[-1]:g} s; largest rise {100 * rise:.3f}% of {release:.1f} J/m")

@@ -22,6 +22,5 @@ def front(case):
 T, Z = front(sys.argv[2])
 inRange = (T >= 1) & (T <= 3)
 difference = Z[inRange] - np.interp(T[inRange], *front(sys.argv[1]))
-_, water = sphdemPost.latest(sys.argv[2], "water")
-energy = np.sum(water["mass"] * (0.5 * np.sum(water["U"] ** 2, axis=1) + g * water["position"][:, 1]))
+energy = sphdemPost.mechanical_energy(sphdemPost.latest(sys.argv[2], "water")[1], g)
 print(f"{np.sqrt(np.mean(difference ** 2)):.4f}, {np.max(np.abs(difference)):.4f} | {energy:.4f}")
