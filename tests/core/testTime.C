@@ -209,6 +209,30 @@ TEST(Time, stopAtWriteNowThroughRunTimeModification)
     fs::remove_all(dir);
 }
 
+// Which writes are on the schedule: those of writeControl and the run's last step are, a write
+// asked for by a stop (a signal, stopAt writeNow) between them is not (the pressure solver then
+// writes what it keeps, since the uninterrupted run has no write there).
+TEST(Time, aStopsWriteIsNotScheduled)
+{
+    const fs::path dir = makeCase("scheduled", "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeControl timeStep; writeInterval 4;");
+    // (step, scheduled) of each write of a run stopped after step `stopAt` (0: never).
+    const auto writes = [&](long stopAt) {
+        std::vector<std::pair<long, bool>> w;
+        Time time(dir);
+        while (time.loop())
+        {
+            if (time.timeIndex() == stopAt) time.writeAndStop();
+            if (time.writeTime()) w.emplace_back(time.timeIndex(), time.scheduledWrite());
+        }
+        return w;
+    };
+    using W = std::vector<std::pair<long, bool>>;
+    EXPECT_EQ(writes(0), (W{{4, true}, {8, true}, {10, true}}));  // the last step writes on the schedule
+    EXPECT_EQ(writes(6), (W{{4, true}, {6, false}}));
+    EXPECT_EQ(writes(8), (W{{4, true}, {8, true}}));  // a stop on a scheduled write leaves it scheduled
+    fs::remove_all(dir);
+}
+
 TEST(Time, aBrokenEditDuringARunKeepsTheOldSettings)
 {
     const fs::path dir = makeCase("brokenEdit", "startFrom startTime; startTime 0; endTime 5; deltaT 1; writeInterval 1;");

@@ -267,8 +267,10 @@ void Time::advance()
             break;
         }
     }
-    // The last step always writes, so that every finished run can be continued.
-    if (!running()) writeTime_ = true;
+    // The last step always writes, so that every finished run can be continued (reaching
+    // endTime, not running() which a stop request also ends: that write is not on the schedule).
+    if (value_ + 1e-6 * deltaT_ >= endTime_) writeTime_ = true;
+    scheduledWrite_ = writeTime_;
     if (stopAt_ == StopAt::nextWrite && writeTime_) stopRequested_ = true;
     if (stopRequested_) writeTime_ = true;
 }

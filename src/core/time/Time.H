@@ -60,6 +60,10 @@ public:
     // Advances by deltaT and decides whether this step writes.
     void advance();
     bool writeTime() const { return writeTime_; }
+    // Whether this step writes by writeControl (or as the run's last step), not only because a
+    // stop was asked for (a signal, stopAt writeNow): a run continued from a scheduled write
+    // meets that write in the uninterrupted run too, one continued from the others does not.
+    bool scheduledWrite() const { return scheduledWrite_; }
     // Asks for a write at the end of this step (e.g. on SIGTERM), then stop.
     void writeAndStop();
 
@@ -115,7 +119,7 @@ private:
     double value_ = 0;
     long timeIndex_ = 0;
     long writeTimeIndex_ = 0;
-    bool writeTime_ = false, stopRequested_ = false;
+    bool writeTime_ = false, scheduledWrite_ = false, stopRequested_ = false;
     std::deque<std::string> writtenTimes_;
 
     std::chrono::steady_clock::time_point clockStart_;
