@@ -5,6 +5,7 @@
 #include "pressureSolvers/AggregationAmg.H"
 #include "pressureSolvers/HypreAmgSolver.H"
 #include "pressureSolvers/PressureSolver.H"
+#include "PoissonMatrix.H"
 #include "testHelpers.H"
 
 #include <gtest/gtest.h>
@@ -15,27 +16,10 @@
 
 using namespace sphdem;
 using sphdem::test::errorOf;
+using sphdem::test::laplacian;
 
 namespace
 {
-
-SparseMatrix laplacian(int n)
-{
-    std::vector<Eigen::Triplet<double>> t;
-    const auto id = [n](int i, int j) { return i * n + j; };
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-        {
-            t.emplace_back(id(i, j), id(i, j), 4.0);
-            if (i > 0) t.emplace_back(id(i, j), id(i - 1, j), -1.0);
-            if (i + 1 < n) t.emplace_back(id(i, j), id(i + 1, j), -1.0);
-            if (j > 0) t.emplace_back(id(i, j), id(i, j - 1), -1.0);
-            if (j + 1 < n) t.emplace_back(id(i, j), id(i, j + 1), -1.0);
-        }
-    SparseMatrix A(n * n, n * n);
-    A.setFromTriplets(t.begin(), t.end());
-    return A;
-}
 
 std::unique_ptr<PressureSolver> solver(const std::string& entries)
 {

@@ -111,6 +111,8 @@ void CoupledSolver<Dim>::buildWater()
     const ParticleSet<Dim>* walls = walls_.empty() ? nullptr : &wallSet_;
     isph_ = std::make_unique<IsphSolver<Dim>>(*water_, walls, isphSettings_, PressureSolver::New(fvSolution, "p"), timers_);
     if (medium_) isph_->addTerm(*medium_);
+    const fs::path solverState = time_.timePath() / water_->name() / pressureSolverStateFile;
+    if (fs::exists(solverState)) isph_->readSolverState(solverState);
     if (coupling_)
     {
         coupling_->setWalls(walls, std::pow(isph_->spacing(), Dim));
@@ -446,12 +448,18 @@ void CoupledSolver<Dim>::writeAndExecute()
     {
         PhaseTimers::Scope s(timers_, tOutput_);
         const StreamFormat format = time_.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
+        // A run continued from a scheduled write meets that write in the uninterrupted run too,
+        // where the pressure solver forgets what it kept (GAMG's hierarchy is built anew); a stop
+        // between them writes what it kept instead.
+        const bool keepSolverState = isph_ && !time_.scheduledWrite();
         output_->write(time_.timeName(), time_.value(), time_.timeIndex(), format, outputSets_, [&](const fs::path& dir) {
             time_.writeState(dir);
             if (dem_) dem_->writeContactHistory(dir / grains_->name());
+            if (keepSolverState) isph_->writeSolverState(dir / water_->name() / pressureSolverStateFile);
         });
         time_.recordWrite(time_.timeName());
         lastWritten_ = time_.timeName();
+        if (isph_ && !keepSolverState) isph_->restartPoint();
         std::cout << "Writing time " << time_.timeName() << '\n';
     }
     state_.time = time_.value(), state_.timeIndex = time_.timeIndex();

@@ -65,6 +65,18 @@ template<int Dim> TokenList toTokens(const Vector<Dim>& v)
     t.push_back(Token::punct(')'));
     return t;
 }
+// A list ( v0 v1 ... ) of any of the above.
+template<class T> TokenList toTokens(const std::vector<T>& values)
+{
+    TokenList t{Token::punct('(')};
+    for (const T& v : values)
+    {
+        TokenList c = toTokens(v);
+        t.insert(t.end(), c.begin(), c.end());
+    }
+    t.push_back(Token::punct(')'));
+    return t;
+}
 
 // ---------------------------------------------------------------- templates
 

@@ -253,9 +253,7 @@ void AggregationAmg::build(const SparseMatrix& A)
         const SparseMatrix& a = *l.A;
         const long n = a.rows();
         const std::vector<double> d = diagonalOf(a);
-        l.inverseDiagonal.resize(std::size_t(n));
-        for (long i = 0; i < n; ++i) l.inverseDiagonal[std::size_t(i)] = d[std::size_t(i)] != 0 ? 1 / d[std::size_t(i)] : 0;
-        l.rho = spectralBound(a, l.inverseDiagonal);
+        prepareSmoother(l, d);
         for (auto* v : {&l.x, &l.b, &l.residual}) v->assign(std::size_t(n), 0.0);
         if (n <= coarseSize || levels_.size() == maxLevels) break;
         std::vector<long> agg;
@@ -276,6 +274,38 @@ void AggregationAmg::build(const SparseMatrix& A)
         throw FatalError("GAMG: the coarsest of " + std::to_string(levels_.size()) + " levels (" + std::to_string(last.rows())
                          + " rows) could not be factorised: the pressure matrix is not positive definite");
     coarseRhs_.resize(last.rows());
+}
+
+void AggregationAmg::prepareSmoother(Level& l, const std::vector<double>& d)
+{
+    const long n = l.A->rows();
+    l.inverseDiagonal.resize(std::size_t(n));
+    for (long i = 0; i < n; ++i) l.inverseDiagonal[std::size_t(i)] = d[std::size_t(i)] != 0 ? 1 / d[std::size_t(i)] : 0;
+    l.rho = spectralBound(*l.A, l.inverseDiagonal);
+}
+
+void AggregationAmg::refresh(const SparseMatrix& A)
+{
+    if (A.rows() != rows()) throw FatalError("GAMG: a kept hierarchy of " + std::to_string(rows()) + " rows refreshed with a matrix of " + std::to_string(A.rows()));
+    if (levels_.size() == 1) return build(A);  // the direct solve of the last matrix is all there is
+    Level& fine = levels_.front();
+    fine.A = &A;
+    prepareSmoother(fine, diagonalOf(A));
+}
+
+void AggregationAmg::renumber(const std::vector<long>& previousRow)
+{
+    const long n = rows();
+    bool complete = long(previousRow.size()) == n;
+    for (std::size_t r = 0; complete && r < previousRow.size(); ++r) complete = previousRow[r] >= 0 && previousRow[r] < n;
+    if (!complete || levels_.size() <= 1) return levels_.clear();
+    // Pi e_k = e_{previousRow[k]}: (Pi^T P) row r is P's row previousRow[r].
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pi(n);
+    for (long r = 0; r < n; ++r) Pi.indices()[r] = int(previousRow[std::size_t(r)]);
+    Level& fine = levels_.front();
+    SparseMatrix P = Pi.transpose() * fine.P;
+    fine.P = std::move(P);
+    fine.R = fine.P.transpose();
 }
 
 double AggregationAmg::operatorComplexity() const

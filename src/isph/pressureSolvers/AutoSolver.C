@@ -47,6 +47,24 @@ public:
         if (!amg_) amg_ = std::make_unique<PcgSolver>(dict_, PcgSolver::Preconditioner::GAMG);
         return amg_->solve(A, b, x);
     }
+    void renumberRows(const std::vector<long>& previousRow) override
+    {
+        for (PressureSolver* s : {diagonal_.get(), amg_.get()})
+            if (s) s->renumberRows(previousRow);
+    }
+    // Whether multigrid has taken over, and its kept hierarchy.
+    void writeState(Dictionary& state) const override
+    {
+        state.set("multigridTookOver", stiff_);
+        if (amg_) amg_->writeState(state);
+    }
+    void readState(const Dictionary& state, const std::string& file) override
+    {
+        stiff_ = state.getOrDefault<bool>("multigridTookOver", false);
+        if (!state.found("GAMG")) return;
+        if (!amg_) amg_ = std::make_unique<PcgSolver>(dict_, PcgSolver::Preconditioner::GAMG);
+        amg_->readState(state, file);
+    }
 
 private:
     static constexpr long maxDiagonalIterations = 50;

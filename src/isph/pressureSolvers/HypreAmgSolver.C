@@ -202,7 +202,8 @@ SolverPerformance HypreAmgSolver::solve(const SparseMatrix& A, const VectorX& b,
         p.finalResidual = relativeResidual(A, b, x, bNorm);
         return iterations;
     };
-    const bool fresh = !h.amg || h.rows != n;
+    const bool fresh = !h.amg || h.rows != n || renumbered_;
+    renumbered_ = false;
     p.iterations = solveOn(fresh);
     // The kept hierarchy no longer fits the matrix (too many iterations, or PCG broke down with
     // it: measured once on a 200-row dam break): rebuild and go on from here.

@@ -3,7 +3,7 @@
 // whatever the size, where plain preconditioners need hundreds at a million rows. Setting up the
 // hierarchy costs most of a fresh solve, so it is kept across steps (as a fixed preconditioner
 // for the next matrices) and rebuilt only when the iterations grow past rebuildFactor times
-// those right after the last setup, or when the number of rows changes.
+// those right after the last setup, or when the rows change (in number, or renumbered).
 //   solvers { p { solver PCG; preconditioner BoomerAMG; tolerance 1e-8; rebuildFactor 1.5; } }
 
 #include "PressureSolver.H"
@@ -19,6 +19,8 @@ public:
     explicit HypreAmgSolver(const Dictionary& dict);
     ~HypreAmgSolver() override;
     SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) override;
+    // The kept hierarchy is hypre's, by row index: renumbered rows need a new one.
+    void renumberRows(const std::vector<long>& /*previousRow*/) override { renumbered_ = true; }
 
     long setups() const { return setups_; }
 
@@ -27,6 +29,7 @@ private:
     std::unique_ptr<Hypre> hypre_;
     double rebuildFactor_ = 1.5;
     long iterationsAfterSetup_ = 0, setups_ = 0;
+    bool renumbered_ = false;
 };
 
 }  // namespace sphdem

@@ -2,9 +2,12 @@
 
 #include "parallel/WaitPolicy.H"
 
+#include "error/FatalError.H"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 
 namespace sphdem
 {
@@ -140,6 +143,74 @@ PcgSolver::PcgSolver(const Dictionary& dict, Preconditioner preconditioner)
     : amg_(preconditioner == Preconditioner::GAMG ? std::make_unique<AggregationAmg>() : nullptr)
 {
     readControls(dict);
+    if (amg_) rebuildFactor_ = dict.getCheckedOrDefault<double>("rebuildFactor", 1.5, [](double f) { return f >= 1; }, "a factor >= 1");
+}
+
+void PcgSolver::renumberRows(const std::vector<long>& previousRow)
+{
+    if (!amg_) return;
+    amg_->renumber(previousRow);
+    if (amg_->rows() == 0) return;  // dropped: a row is new
+    std::vector<long> buildRowOf(previousRow.size());
+    for (std::size_t r = 0; r < previousRow.size(); ++r) buildRowOf[r] = buildRowOf_[std::size_t(previousRow[r])];
+    buildRowOf_.swap(buildRowOf);
+}
+
+bool PcgSolver::readyHierarchy(const SparseMatrix& M)
+{
+    const bool keep = !rebuild_ && amg_->rows() == M.rows();
+    if (keep) amg_->refresh(M);
+    else
+    {
+        buildMatrix_ = M;
+        buildRowOf_.resize(std::size_t(M.rows()));
+        std::iota(buildRowOf_.begin(), buildRowOf_.end(), 0L);
+        amg_->build(buildMatrix_);
+        ++builds_;
+    }
+    rebuild_ = false;
+    return keep;
+}
+
+void PcgSolver::writeState(Dictionary& state) const
+{
+    if (!amg_ || amg_->rows() == 0) return;
+    Dictionary& g = state.addDict("GAMG");
+    const SparseMatrix& A = buildMatrix_;
+    g.set("buildRows", label(A.rows()));
+    g.set("buildRowStarts", std::vector<int>(A.outerIndexPtr(), A.outerIndexPtr() + A.rows() + 1));
+    g.set("buildColumns", std::vector<int>(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros()));
+    g.set("buildValues", std::vector<double>(A.valuePtr(), A.valuePtr() + A.nonZeros()));
+    g.set("buildRowOf", buildRowOf_);
+    g.set("iterationsAfterBuild", label(iterationsAfterBuild_));
+    g.set("rebuild", rebuild_);
+}
+
+void PcgSolver::readState(const Dictionary& state, const std::string& file)
+{
+    if (!amg_ || !state.found("GAMG")) return;
+    const Dictionary& g = state.subDict("GAMG");
+    const label n = g.get<label>("buildRows");
+    const auto starts = g.get<std::vector<int>>("buildRowStarts"), columns = g.get<std::vector<int>>("buildColumns");
+    const auto values = g.get<std::vector<double>>("buildValues");
+    buildRowOf_ = g.get<std::vector<long>>("buildRowOf");
+    const bool consistent = n >= 0 && starts.size() == std::size_t(n + 1) && buildRowOf_.size() == std::size_t(n) && starts.front() == 0
+                            && std::is_sorted(starts.begin(), starts.end()) && std::size_t(starts.back()) == columns.size()
+                            && columns.size() == values.size()
+                            && std::all_of(columns.begin(), columns.end(), [n](int c) { return c >= 0 && c < n; })
+                            && std::all_of(buildRowOf_.begin(), buildRowOf_.end(), [n](long r) { return r >= 0 && r < n; });
+    if (!consistent)
+        throw FatalError(file, 0, "entry 'GAMG': the kept hierarchy's matrix and rows do not fit together (a damaged file); "
+                                  "delete the file to build the hierarchy anew");
+    buildMatrix_.resize(n, n);
+    buildMatrix_.resizeNonZeros(long(columns.size()));
+    std::copy(starts.begin(), starts.end(), buildMatrix_.outerIndexPtr());
+    std::copy(columns.begin(), columns.end(), buildMatrix_.innerIndexPtr());
+    std::copy(values.begin(), values.end(), buildMatrix_.valuePtr());
+    amg_->build(buildMatrix_);
+    amg_->renumber(buildRowOf_);
+    iterationsAfterBuild_ = g.get<label>("iterationsAfterBuild");
+    rebuild_ = g.get<bool>("rebuild");
 }
 
 SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, VectorX& x)
@@ -164,12 +235,19 @@ SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, Vect
     perf.initialResidual = bNorm > 0 ? std::sqrt(rr) / bNorm : std::sqrt(rr);
     const double target = std::max(tolerance_, relTol_ * perf.initialResidual);
     const double stop2 = target * target * (bNorm > 0 ? bb : 1.0);
-    if (amg_ && rr >= stop2)  // (a guess that has converged needs no hierarchy)
-    {
-        amg_->build(*compressed);
-        rz = multigridPrecondition(*amg_, sweep, v, true);
-    }
+    const bool multigrid = amg_ && rr >= stop2;  // (a guess that has converged needs no hierarchy)
+    const bool kept = multigrid && readyHierarchy(M);
+    if (multigrid) rz = multigridPrecondition(*amg_, sweep, v, true);
     perf.iterations = iterate(M, sweep, v, amg_.get(), maxIter_, stop2, rr, rz);
+    if (kept && rr >= stop2)  // the kept hierarchy failed: a fresh one goes on from here
+    {
+        rebuild_ = true;
+        readyHierarchy(M);
+        rz = multigridPrecondition(*amg_, sweep, v, true);
+        perf.iterations += iterate(M, sweep, v, amg_.get(), maxIter_, stop2, rr, rz);
+    }
+    else if (kept) rebuild_ = double(perf.iterations) > rebuildFactor_ * double(iterationsAfterBuild_) + 1;
+    else if (multigrid) iterationsAfterBuild_ = perf.iterations;
     // The true residual, as the other solvers report.
     const double trueRr = squaredResidual(sweep, M, v);
     perf.finalResidual = bNorm > 0 ? std::sqrt(trueRr) / bNorm : std::sqrt(trueRr);

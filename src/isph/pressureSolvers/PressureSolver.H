@@ -3,7 +3,8 @@
 // know them:  solvers { p { solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0; maxIter 1000; } }
 //   PCG        conjugate gradients; preconditioner auto (default: the fastest measured for the
 //              size, see AutoSolver) | diagonal | DIC (incomplete Cholesky) |
-//              GAMG (our smoothed-aggregation multigrid, threaded; AggregationAmg) |
+//              GAMG (our smoothed-aggregation multigrid, threaded, hierarchy kept across
+//              steps; AggregationAmg) |
 //              BoomerAMG (hypre's algebraic multigrid, hierarchy kept across steps) | none
 //   PBiCGStab  BiCGSTAB; preconditioner diagonal | DILU (incomplete LU)
 //   CHOLMOD    SuiteSparse's supernodal Cholesky (direct; small 2D cases)
@@ -20,6 +21,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sphdem
 {
@@ -59,6 +61,21 @@ public:
     // Solves A x = b starting from x (warm start). Does not throw on non-convergence: the caller
     // decides from the dictionary (onFailure stop|continue).
     virtual SolverPerformance solve(const SparseMatrix& A, const VectorX& b, VectorX& x) = 0;
+
+    // The next matrix's row r is the last solve's row previousRow[r] (-1: a new row): the
+    // caller says so whenever its rows stop being the last solve's unknowns in their order
+    // (particles sorted, added or removed), and all -1 where the next solve must keep nothing
+    // from before (a restart from a written time then repeats the run). Solvers that keep a
+    // preconditioner from matrix to matrix carry it over or drop it; the others ignore this.
+    virtual void renumberRows(const std::vector<long>& /*previousRow*/) {}
+
+    // What a solver keeps from solve to solve, for a run stopped between its scheduled writes (a
+    // signal, stopAt writeNow) and continued: written into a dictionary and read back, so that
+    // the continued run repeats the uninterrupted one bit for bit. Solvers that keep nothing
+    // write nothing; BoomerAMG's hierarchy (hypre's) is not written, so a continued run builds
+    // it anew. `file` names the file for errors.
+    virtual void writeState(Dictionary& /*state*/) const {}
+    virtual void readState(const Dictionary& /*state*/, const std::string& /*file*/) {}
 
     // Reads solvers.<field> from fvSolution; an unknown solver or preconditioner lists the valid ones.
     static std::unique_ptr<PressureSolver> New(const Dictionary& fvSolution, const std::string& field);

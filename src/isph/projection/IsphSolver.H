@@ -105,6 +105,17 @@ public:
     // Between steps, before the caller makes its per-water arrays (coupling terms, imposed water).
     void sortByCell();
 
+    // The state now written is where a restart would begin: the next step keeps nothing the
+    // files do not hold (the pressure solver's preconditioner is built afresh), so that a run
+    // restarted from here repeats the uninterrupted one.
+    void restartPoint() { rowIds_.clear(); }
+    // For a run stopped between scheduled writes (a signal, stopAt writeNow): what the pressure
+    // solve keeps between steps (the rows' particle ids, the solver's own state, e.g. GAMG's
+    // hierarchy), written to `file` beside the water's fields and read back by the continued
+    // run, which then repeats the uninterrupted one.
+    void writeSolverState(const std::filesystem::path& file) const;
+    void readSolverState(const std::filesystem::path& file);
+
     // The largest stable step: CFL (maxCo on the flow speed; maxWaveCo of system/fvSolution on
     // flow speed plus surface-wave speed), viscous and acceleration limits; `limit` says which.
     double stableDeltaT(double maxCo, StepLimit* limit = nullptr) const;
@@ -178,6 +189,7 @@ private:
     void numberPressureRows();
     void sizePressureRows();
     void fillPressureRow(std::size_t i, double dt, std::vector<std::pair<int, double>>& row);
+    void renumberSolverRows();
     void refuseNonFiniteSource(double dt) const;
     void pressuresFromSolution();
     void measurePressureNoise();
@@ -256,6 +268,9 @@ private:
     std::vector<std::size_t> lowestInCluster_;  // per cluster: its lowest-density particle
     std::vector<double> wallGap_;
     std::vector<int> rowLength_;  // of the pressure matrix, by water particle
+    // The particle id of each row of the last solve, and the work of carrying the rows over.
+    std::vector<label> rowIds_, nextRowIds_;
+    std::vector<long> previousRow_, rowOfId_;
     std::vector<std::size_t> sortOrder_;
     CellList<Dim> cells_;
     PairList pairs_;                 // at the step's start, within the search skin

@@ -156,8 +156,56 @@ void IsphSolver<Dim>::fillPressureRow(std::size_t i, double dt, std::vector<std:
 }
 
 template<int Dim>
+void IsphSolver<Dim>::renumberSolverRows()
+{
+    // The pressure solver may keep its preconditioner from the last solve (GAMG's hierarchy):
+    // it is told where that solve's unknowns went, by particle id, since the water is sorted
+    // between steps, outlets and inlets remove and add water, and rows come and go with the
+    // given pressures. The ids of a set count the particles ever made of it from 0, so a
+    // table by id is small.
+    const std::vector<label>& id = fluid_.id();
+    nextRowIds_.resize(std::size_t(rhs_.size()));
+    for (std::size_t i = 0; i < fluid_.size(); ++i)
+        if (row_[i] >= 0) nextRowIds_[std::size_t(row_[i])] = id[i];
+    if (nextRowIds_ == rowIds_) return;  // the same unknowns in the same order
+    previousRow_.assign(nextRowIds_.size(), -1);
+    if (!rowIds_.empty())
+    {
+        const auto [lo, hi] = std::minmax_element(rowIds_.begin(), rowIds_.end());
+        const label first = *lo;
+        rowOfId_.assign(std::size_t(*hi - first + 1), -1);
+        for (std::size_t r = 0; r < rowIds_.size(); ++r) rowOfId_[std::size_t(rowIds_[r] - first)] = long(r);
+        for (std::size_t r = 0; r < nextRowIds_.size(); ++r)
+        {
+            const label k = nextRowIds_[r] - first;
+            if (k >= 0 && k < label(rowOfId_.size())) previousRow_[r] = rowOfId_[std::size_t(k)];
+        }
+    }
+    pressureSolver_->renumberRows(previousRow_);
+    rowIds_.swap(nextRowIds_);
+}
+
+template<int Dim>
+void IsphSolver<Dim>::writeSolverState(const std::filesystem::path& file) const
+{
+    Dictionary d = Dictionary::withHeader("pressureSolverState");
+    d.set("rowIds", rowIds_);  // the particle of each row of the last solve
+    pressureSolver_->writeState(d);
+    d.writeFile(file);
+}
+
+template<int Dim>
+void IsphSolver<Dim>::readSolverState(const std::filesystem::path& file)
+{
+    const Dictionary d = Dictionary::read(file);
+    rowIds_ = d.get<std::vector<label>>("rowIds");
+    pressureSolver_->readState(d, file.string());
+}
+
+template<int Dim>
 void IsphSolver<Dim>::solvePressure(double dt)
 {
+    renumberSolverRows();
     lastSolve_ = pressureSolver_->solve(matrix_, rhs_, pressure_);
     refuseNonFiniteSource(dt);
     if (!lastSolve_.converged && pressureSolver_->stopOnFailure())
@@ -185,7 +233,9 @@ void IsphSolver<Dim>::refuseNonFiniteSource(double dt) const
 
 #define SPHDEM_ISPH_MEMBERS(Dim) \
     template void IsphSolver<Dim>::assemblePressure(double); \
-    template void IsphSolver<Dim>::solvePressure(double);
+    template void IsphSolver<Dim>::solvePressure(double); \
+    template void IsphSolver<Dim>::writeSolverState(const std::filesystem::path&) const; \
+    template void IsphSolver<Dim>::readSolverState(const std::filesystem::path&);
 SPHDEM_FOR_BOTH_DIMENSIONS(SPHDEM_ISPH_MEMBERS)
 
 }  // namespace sphdem
