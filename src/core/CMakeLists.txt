@@ -14,6 +14,7 @@ sphdem_library(core
         global/ArgList.C
         time/Time.C
         time/RunProgress.C
+        parallel/ThreadTuner.C
         time/TimeSelector.C
         profiling/PhaseTimers.C
     DEPENDS

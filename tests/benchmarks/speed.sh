@@ -16,7 +16,10 @@ project=$(cd "$(dirname "$0")/../.." && pwd)
 quick=no; [ "${1:-}" = quick ] && { quick=yes; shift; }
 repeats=${1:-3}
 baseline=${SPEED_BASELINE:-dd68ead}
-export SPHDEM_PROJECT_DIR=$project OMP_WAIT_POLICY=PASSIVE
+# As a user runs them: etc/bashrc's environment (OpenMP's default wait policy with a short
+# spin, isphDem choosing its threads per step), nothing inherited from the caller's shell.
+unset OMP_WAIT_POLICY GOMP_SPINCOUNT
+source "$project/etc/bashrc"
 bin=$project/platforms/bin
 [ -x "$bin/isphDem" ] || { echo "build first: $project/Allwmake" >&2; exit 1; }
 work=$(mktemp -d)

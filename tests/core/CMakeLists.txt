@@ -6,3 +6,4 @@ sphdem_test(testRunTimeSelection SOURCES testRunTimeSelection.C DEPENDS core LAB
 # Our parser against OpenFOAM's own foamDictionary over every dictionary of openfoam-examples.
 sphdem_test(testFoamDictionaryAgreement SOURCES testFoamDictionaryAgreement.C DEPENDS core LABELS "core;openfoam")
 sphdem_test(testConcurrentUnionFind SOURCES testConcurrentUnionFind.C DEPENDS core LABELS core)
+sphdem_test(testThreadTuner SOURCES testThreadTuner.C DEPENDS core LABELS core)

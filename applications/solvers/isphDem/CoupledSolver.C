@@ -9,6 +9,8 @@
 #include "time/RunProgress.H"
 #include "primitives/NumberText.H"
 
+#include <omp.h>
+
 #include <iostream>
 #include <limits>
 #include <numeric>
@@ -61,7 +63,8 @@ ParticleSet<Dim>* onlySet(std::vector<ParticleSet<Dim>>& sets, ParticleKind kind
 
 template<int Dim>
 CoupledSolver<Dim>::CoupledSolver(const ArgList& args, Time& time, PhaseTimers& timers, const volatile std::sig_atomic_t& stopSignal)
-    : args_(args), time_(time), timers_(timers), stopSignal_(stopSignal), caseDir_(args.caseDir()), wallSet_("walls", ParticleKind::wall)
+    : args_(args), time_(time), timers_(timers), stopSignal_(stopSignal), caseDir_(args.caseDir()), wallSet_("walls", ParticleKind::wall),
+      threads_(omp_get_max_threads())
 {
     readSets();
     // Only what the case contains is built: water -> ISPH (walls as its boundary); grains -> DEM
@@ -305,7 +308,11 @@ void CoupledSolver<Dim>::run()
 template<int Dim>
 void CoupledSolver<Dim>::step()
 {
+    omp_set_num_threads(threads_.threads());
+    const double start = omp_get_wtime();
     advanceOneStep();
+    if (threads_.record(omp_get_wtime() - start))
+        std::cout << "Threads: " << threads_.chosen() << " from here on (a trial: " << threads_.lastTrial() << ")\n";
     if (stopSignal_) time_.writeAndStop();
     writeAndExecute();
 }
@@ -492,6 +499,7 @@ void CoupledSolver<Dim>::writeOffending(const NonFiniteState& e) const
 template<int Dim>
 void CoupledSolver<Dim>::reportEnd() const
 {
+    std::cout << "Threads: " << threads_.summary() << '\n';
     if (!inlets_.empty() || !outlets_.empty())
     {
         const auto& m = water_->template field<scalar>("mass");

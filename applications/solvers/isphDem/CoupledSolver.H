@@ -10,12 +10,14 @@
 //      the DEM over the step
 //   4. the water: the ISPH step, its terms updated first
 //   5. the next time step from the stable limits, then the write and the function objects
+// Each step runs on the number of threads ThreadTuner finds fastest on the machine as it is.
 
 #include "FunctionObjectList.H"
 #include "global/ArgList.H"
 #include "io/ParticleOutput.H"
 #include "openBoundaries/Inlets.H"
 #include "openBoundaries/Outlets.H"
+#include "parallel/ThreadTuner.H"
 #include "PorousMediumTerm.H"
 #include "profiling/PhaseTimers.H"
 #include "projection/EnergyGuard.H"
@@ -106,6 +108,7 @@ private:
     bool wet_ = true;           // water left (or none was ever there)
     std::string lastWritten_;
     long startIndex_ = 0;
+    ThreadTuner threads_;  // each step's thread count, from the steps' times
 };
 
 }  // namespace sphdem
