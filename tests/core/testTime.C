@@ -177,6 +177,34 @@ TEST(Time, deltaTGrowsAtMostTwentyPercentPerStep)
     fs::remove_all(dir);
 }
 
+// Which limit chose the step, as the log says it: the stable step trimmed to land on a write
+// time still chose it, and so did the growth back towards the step taken before such a trim;
+// the growth beyond it and maxDeltaT did not. (Before, every step of a run writing at
+// adjustable run times was reported as limited by controlDict.)
+TEST(Time, whatChoseTheStep)
+{
+    const fs::path dir = makeCase("chose", "startFrom startTime; startTime 0; endTime 1; deltaT 0.04; adjustTimeStep yes; writeControl adjustableRunTime; writeInterval 0.1;");
+    {
+        Time time(dir);
+        ASSERT_TRUE(time.loop());  // t = 0.04
+        EXPECT_TRUE(time.setDeltaT(0.04));
+        EXPECT_NEAR(time.deltaT(), 0.03, 1e-15);  // 0.06 to the write: 2 steps instead of 1.5
+        ASSERT_TRUE(time.loop());                  // t = 0.07
+        EXPECT_TRUE(time.setDeltaT(0.04));         // 1.2 x 0.03 = 0.036 < 0.04: growing back
+        EXPECT_NEAR(time.deltaT(), 0.03, 1e-15);
+        ASSERT_TRUE(time.loop());                  // t = 0.1, the write
+        EXPECT_TRUE(time.setDeltaT(0.1));          // 0.036, as before the trim
+        EXPECT_NEAR(time.deltaT(), 0.1 / 3, 1e-15);
+        ASSERT_TRUE(time.loop());
+        EXPECT_FALSE(time.setDeltaT(0.1));         // 0.04, beyond the 0.036 before the trim: growth
+    }
+    std::ofstream(dir / "system" / "controlDict") << "startFrom startTime; startTime 0; endTime 1; deltaT 0.04; adjustTimeStep yes; maxDeltaT 0.025; writeControl adjustableRunTime; writeInterval 0.1;";
+    Time time(dir);
+    ASSERT_TRUE(time.loop());
+    EXPECT_FALSE(time.setDeltaT(0.03));  // 0.025: maxDeltaT
+    fs::remove_all(dir);
+}
+
 TEST(Time, purgeWriteKeepsTheLatest)
 {
     const fs::path dir = makeCase("purge", "startFrom startTime; startTime 0; endTime 1; deltaT 0.1; writeControl timeStep; writeInterval 1; purgeWrite 3;");

@@ -441,9 +441,8 @@ void CoupledSolver<Dim>::chooseNextStep()
                 + limitName + "): using the stable step");
         warnedStep_ = true;
     }
-    time_.setDeltaT(stable);
     // Said when it changes: which limit chose the step (maxCo means what it says only where it does).
-    const char* limitedBy = time_.deltaT() == stable ? limitName : controlDictLimit;
+    const char* limitedBy = time_.setDeltaT(stable) ? limitName : controlDictLimit;
     if (time_.adjustTimeStep() && limitedBy != lastLimit_) std::cout << "deltaT limited by " << limitedBy << '\n';
     lastLimit_ = limitedBy;
 }

@@ -104,7 +104,7 @@ private:
     bool warnedStep_ = false;
     const char* lastLimit_ = nullptr;  // what limited the last step (said when it changes)
     static constexpr const char* pressureSolverStateFile = "pressureSolverState";  // in the water's directory of a time
-    static constexpr const char* controlDictLimit = "controlDict (maxDeltaT, a write time, or a growth of at most 20% a step)";
+    static constexpr const char* controlDictLimit = "controlDict (maxDeltaT, or a growth of at most 20% a step)";
     bool wet_ = true;           // water left (or none was ever there)
     std::string lastWritten_;
     long startIndex_ = 0;

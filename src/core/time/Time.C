@@ -281,17 +281,23 @@ void Time::writeAndStop()
     writeTime_ = true;
 }
 
-void Time::setDeltaT(double stableDeltaT)
+bool Time::setDeltaT(double stableDeltaT)
 {
     if (!(stableDeltaT > 0) || !std::isfinite(stableDeltaT))
         throw FatalError("time step " + numberText(stableDeltaT) + " proposed at t = " + timeName()
                          + " is not a positive finite number");
     lastStableDeltaT_ = stableDeltaT;
+    const double grown = 1.2 * deltaT_;
     if (adjustTimeStep_)
-        deltaT_ = std::min({stableDeltaT, 1.2 * deltaT_, maxDeltaT_});
+        deltaT_ = std::min({stableDeltaT, grown, maxDeltaT_});
     else
         deltaT_ = std::min(requestedDeltaT_, stableDeltaT);
+    // Growing back towards the step taken before a trim to a write time is the stable step's
+    // choice too (the trim only spread an interval evenly; steps trimmed alike differ by round-off).
+    const bool stableChose = deltaT_ == stableDeltaT || (deltaT_ == grown && grown <= (1 + 1e-9) * untrimmedDeltaT_ && grown < maxDeltaT_);
+    untrimmedDeltaT_ = deltaT_;
     adjustToWriteTimes();
+    return stableChose;
 }
 
 void Time::adjustToWriteTimes()

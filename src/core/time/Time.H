@@ -69,8 +69,10 @@ public:
 
     // Proposes the stable step; with adjustTimeStep it is limited by maxDeltaT and a growth of
     // 1.2 per step, and trimmed to land on write times (adjustableRunTime) and on endTime; without,
-    // the step is controlDict's deltaT or the stable step if that is smaller.
-    void setDeltaT(double stableDeltaT);
+    // the step is controlDict's deltaT or the stable step if that is smaller. Returns whether
+    // the stable step chose it: the trimming to write times and endTime shortens the step only
+    // to spread the same interval evenly, so it does not count (maxDeltaT and the growth do).
+    bool setDeltaT(double stableDeltaT);
 
     // <timeDir>/uniform/time: value, index and the current and previous steps, read back on
     // restart so that a continued run takes exactly the steps an uninterrupted one would.
@@ -120,6 +122,7 @@ private:
     long timeIndex_ = 0;
     long writeTimeIndex_ = 0;
     bool writeTime_ = false, scheduledWrite_ = false, stopRequested_ = false;
+    double untrimmedDeltaT_ = 0;  // the last step before its trim to a write time or endTime
     std::deque<std::string> writtenTimes_;
 
     std::chrono::steady_clock::time_point clockStart_;
