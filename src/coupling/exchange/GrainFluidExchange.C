@@ -107,16 +107,29 @@ Vector<Dim> GrainFluidExchange<Dim>::pressureGradient(std::size_t i, const Vecto
     // A weighted linear least-squares fit p ~ p0 + G.(x_a - x_i): exact for a linear field
     // whatever part of the kernel the water fills (at the surface the grain lies outside the
     // water, where an SPH difference from an interpolated p0 is not).
-    Eigen::Matrix<double, Dim + 1, Dim + 1> normal = Eigen::Matrix<double, Dim + 1, Dim + 1>::Zero();
-    Eigen::Matrix<double, Dim + 1, 1> rhs = Eigen::Matrix<double, Dim + 1, 1>::Zero();
+    // The normal equations' moments sum w, sum w r, sum w r r^T (its upper triangle: it is
+    // symmetric), sum w p and sum w p r, each summed once: built as full outer products, this
+    // loop over every grain's tens of water neighbours was a tenth of the gate collapse's run.
+    double w0 = 0, p0 = 0;
+    Vector<Dim> w1 = Vector<Dim>::Zero(), p1 = Vector<Dim>::Zero();
+    Tensor<Dim> w2 = Tensor<Dim>::Zero();
     for (std::size_t q = pairs_.begin(i); q < pairs_.end(i); ++q)
     {
         const std::size_t a = pairs_.neighbours[q];
-        Eigen::Matrix<double, Dim + 1, 1> basis;
-        basis << 1.0, xw[a] - xi;
-        normal += weights_[q] * basis * basis.transpose();
-        rhs += weights_[q] * p[a] * basis;
+        const double w = weights_[q], wp = w * p[a];
+        const Vector<Dim> r = xw[a] - xi, wr = w * r;
+        w0 += w, p0 += wp;
+        w1 += wr, p1 += wp * r;
+        for (int k = 0; k < Dim; ++k)
+            for (int l = k; l < Dim; ++l) w2(k, l) += wr(k) * r(l);
     }
+    Eigen::Matrix<double, Dim + 1, Dim + 1> normal;
+    Eigen::Matrix<double, Dim + 1, 1> rhs;
+    normal(0, 0) = w0;
+    normal.template topRightCorner<1, Dim>() = w1.transpose();
+    normal.template bottomLeftCorner<Dim, 1>() = w1;
+    normal.template bottomRightCorner<Dim, Dim>() = w2.template selfadjointView<Eigen::Upper>();
+    rhs << p0, p1;
     // The spread of the water about its centroid in the kernel: nearly one-dimensional (a grain
     // beside a thin jet of water) gives no reliable gradient, and no pressure force.
     const Tensor<Dim> spread = normal.template bottomRightCorner<Dim, Dim>() - normal.template bottomLeftCorner<Dim, 1>() * normal.template topRightCorner<1, Dim>();
