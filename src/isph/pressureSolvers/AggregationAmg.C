@@ -299,12 +299,24 @@ void AggregationAmg::renumber(const std::vector<long>& previousRow)
     bool complete = long(previousRow.size()) == n;
     for (std::size_t r = 0; complete && r < previousRow.size(); ++r) complete = previousRow[r] >= 0 && previousRow[r] < n;
     if (!complete || levels_.size() <= 1) return levels_.clear();
-    // Pi e_k = e_{previousRow[k]}: (Pi^T P) row r is P's row previousRow[r].
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pi(n);
-    for (long r = 0; r < n; ++r) Pi.indices()[r] = int(previousRow[std::size_t(r)]);
+    // Row r of the new prolongator is row previousRow[r] of the old, copied as it is (row-major:
+    // a gather of whole rows, where Eigen's permutation product took 2% of the dam break's run).
     Level& fine = levels_.front();
-    SparseMatrix P = Pi.transpose() * fine.P;
-    fine.P = std::move(P);
+    fine.P.makeCompressed();  // (a no-op for the products it is made of)
+    const SparseMatrix& P = fine.P;
+    SparseMatrix moved(n, P.cols());
+    moved.resizeNonZeros(P.nonZeros());
+    int* start = moved.outerIndexPtr();
+    start[0] = 0;
+    for (long r = 0; r < n; ++r)
+    {
+        const long from = previousRow[std::size_t(r)];
+        const int begin = P.outerIndexPtr()[from], end = P.outerIndexPtr()[from + 1];
+        std::copy(P.innerIndexPtr() + begin, P.innerIndexPtr() + end, moved.innerIndexPtr() + start[r]);
+        std::copy(P.valuePtr() + begin, P.valuePtr() + end, moved.valuePtr() + start[r]);
+        start[r + 1] = start[r] + (end - begin);
+    }
+    fine.P = std::move(moved);
     fine.R = fine.P.transpose();
 }
 
