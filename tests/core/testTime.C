@@ -259,6 +259,19 @@ TEST(Time, aStopsWriteIsNotScheduled)
     EXPECT_EQ(writes(6), (W{{4, true}, {6, false}}));
     EXPECT_EQ(writes(8), (W{{4, true}, {8, true}}));  // a stop on a scheduled write leaves it scheduled
     fs::remove_all(dir);
+    // A clockTime write depends on the machine's speed: not scheduled (only the end is).
+    const fs::path clock = makeCase("scheduledClock", "startFrom startTime; startTime 0; endTime 1; deltaT 0.25; writeControl clockTime; writeInterval 1e-9;");
+    Time time(clock);
+    std::vector<std::pair<long, bool>> w;
+    while (time.loop())
+    {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));  // (the clock moves on between steps)
+        if (time.writeTime()) w.emplace_back(time.timeIndex(), time.scheduledWrite());
+    }
+    ASSERT_FALSE(w.empty());
+    EXPECT_EQ(w.back(), (std::pair<long, bool>{4, true}));
+    for (std::size_t k = 0; k + 1 < w.size(); ++k) EXPECT_FALSE(w[k].second) << "step " << w[k].first;
+    fs::remove_all(clock);
 }
 
 TEST(Time, aBrokenEditDuringARunKeepsTheOldSettings)

@@ -269,8 +269,12 @@ void Time::advance()
     }
     // The last step always writes, so that every finished run can be continued (reaching
     // endTime, not running() which a stop request also ends: that write is not on the schedule).
-    if (value_ + 1e-6 * deltaT_ >= endTime_) writeTime_ = true;
-    scheduledWrite_ = writeTime_;
+    const bool atEnd = value_ + 1e-6 * deltaT_ >= endTime_;
+    if (atEnd) writeTime_ = true;
+    // Writes by clockTime or cpuTime fall on steps that depend on the machine's speed, so
+    // another run meets them elsewhere: they are not on the steps' schedule either.
+    const bool byClock = writeControl_ == WriteControl::clockTime || writeControl_ == WriteControl::cpuTime;
+    scheduledWrite_ = atEnd || (writeTime_ && !byClock);
     if (stopAt_ == StopAt::nextWrite && writeTime_) stopRequested_ = true;
     if (stopRequested_) writeTime_ = true;
 }

@@ -60,9 +60,10 @@ public:
     // Advances by deltaT and decides whether this step writes.
     void advance();
     bool writeTime() const { return writeTime_; }
-    // Whether this step writes by writeControl (or as the run's last step), not only because a
-    // stop was asked for (a signal, stopAt writeNow): a run continued from a scheduled write
-    // meets that write in the uninterrupted run too, one continued from the others does not.
+    // Whether this step writes by writeControl's steps or simulated times (or as the run's last
+    // step), not only because a stop was asked for (a signal, stopAt writeNow) or the wall clock
+    // came round (clockTime, cpuTime): a run continued from a scheduled write meets that write
+    // in the uninterrupted run too, one continued from the others does not.
     bool scheduledWrite() const { return scheduledWrite_; }
     // Asks for a write at the end of this step (e.g. on SIGTERM), then stop.
     void writeAndStop();
