@@ -225,6 +225,13 @@ TEST(PressureSolvers, autoTakesMultigridWhenDiagonalCgStruggles3D)
     EXPECT_TRUE(second.converged);
     EXPECT_LT(second.iterations, first.iterations);
     std::cout << "diagonal CG " << first.iterations << " iterations, then GAMG " << second.iterations << "\n";
+    // Told to keep nothing (every row new, as after a scheduled write), it starts as a fresh
+    // solver does, so that a run restarted there repeats the uninterrupted one.
+    s->renumberRows(std::vector<long>(std::size_t(A.rows()), -1));
+    x.setZero();
+    const SolverPerformance third = s->solve(A, b, x);
+    EXPECT_EQ(third.solverName, first.solverName);
+    EXPECT_EQ(third.iterations, first.iterations);
 }
 
 // Every solver and preconditioner adds itself from its own file, with its place in the list;

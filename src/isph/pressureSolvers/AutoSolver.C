@@ -2,6 +2,8 @@
 
 #include "PcgSolver.H"
 
+#include <algorithm>
+
 namespace sphdem
 {
 
@@ -23,7 +25,9 @@ namespace
 // 0.38 beside clear water) it took 93 iterations and 0.67 s per solve, BoomerAMG 9 and 0.066 s.
 // At the tutorial's 7072 rows it takes 96 and costs what GAMG (12) does over 0.01 s (0.64 s
 // against 0.71 s; BoomerAMG 3.7 s). So once a 3D diagonal solve needs more than
-// maxDiagonalIterations (or fails), multigrid takes it over and keeps the rest of the run.
+// maxDiagonalIterations (or fails), multigrid takes it over until the solver is told to keep
+// nothing (every row new: after a scheduled write, so that a run restarted there repeats the
+// uninterrupted one; a diagonal solve then tries again).
 // The dimension shows in the nonzeros per row (about 20 in 2D, 70 in 3D).
 class AutoSolver : public PressureSolver
 {
@@ -49,6 +53,7 @@ public:
     }
     void renumberRows(const std::vector<long>& previousRow) override
     {
+        if (std::all_of(previousRow.begin(), previousRow.end(), [](long r) { return r < 0; })) stiff_ = false;
         for (PressureSolver* s : {diagonal_.get(), amg_.get()})
             if (s) s->renumberRows(previousRow);
     }

@@ -244,7 +244,8 @@ SolverPerformance PcgSolver::solve(const SparseMatrix& A, const VectorX& b, Vect
         rebuild_ = true;
         readyHierarchy(M);
         rz = multigridPrecondition(*amg_, sweep, v, true);
-        perf.iterations += iterate(M, sweep, v, amg_.get(), maxIter_, stop2, rr, rz);
+        iterationsAfterBuild_ = iterate(M, sweep, v, amg_.get(), maxIter_, stop2, rr, rz);  // the new build's
+        perf.iterations += iterationsAfterBuild_;
     }
     else if (kept) rebuild_ = double(perf.iterations) > rebuildFactor_ * double(iterationsAfterBuild_) + 1;
     else if (multigrid) iterationsAfterBuild_ = perf.iterations;
