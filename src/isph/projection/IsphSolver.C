@@ -188,13 +188,10 @@ double IsphSolver<Dim>::mechanicalEnergy(double datum) const
     const auto& u = fluid_.template field<Vector<Dim>>("U");
     const double g = settings_.gravity.norm();
     const Vector<Dim> up = g > 0 ? Vector<Dim>(-settings_.gravity / g) : Vector<Dim>::Zero();
+    // Serial, so that the sum has the same bits on any number of threads (the thread count
+    // changes during a run); one pass over the water is a small part of a step.
     double energy = 0;
-#pragma omp parallel for schedule(static) reduction(+ : energy)
-    for (long li = 0; li < long(fluid_.size()); ++li)
-    {
-        const std::size_t i = std::size_t(li);
-        energy += m[i] * (0.5 * u[i].squaredNorm() + g * (up.dot(fluid_.position()[i]) - datum));
-    }
+    for (std::size_t i = 0; i < fluid_.size(); ++i) energy += m[i] * (0.5 * u[i].squaredNorm() + g * (up.dot(fluid_.position()[i]) - datum));
     return energy;
 }
 
