@@ -182,10 +182,11 @@ TEST(GamgReuse, forgottenRowsRepeatAFreshSolveBitForBit)
 
 // A run stopped between its scheduled writes keeps its hierarchy in the time it writes: a solver
 // that reads that state solves the next renumbered step to the same bits as the one that kept
-// running, without a build of its own.
+// running, without a build of its own. (The built matrix is perturbed, so that its written
+// values are not integers: a value that did not read back exactly would show.)
 TEST(GamgReuse, aWrittenStateContinuesBitForBit)
 {
-    const SparseMatrix A = laplacian(60), next = perturbed(A, 0.02, 1), third = perturbed(next, 0.02, 2);
+    const SparseMatrix A = perturbed(laplacian(60), 0.02, 7), next = perturbed(A, 0.02, 1), third = perturbed(next, 0.02, 2);
     const VectorX b = VectorX::LinSpaced(A.rows(), 1, 2);
     const std::vector<long> previousRow = shuffledRows(A.rows(), 3), thenRow = shuffledRows(A.rows(), 4);
     VectorX bNext(b.size()), bThird(b.size());
