@@ -3,7 +3,9 @@
 // whatever the size, where plain preconditioners need hundreds at a million rows. Setting up the
 // hierarchy costs most of a fresh solve, so it is kept across steps (as a fixed preconditioner
 // for the next matrices) and rebuilt only when the iterations grow past rebuildFactor times
-// those right after the last setup, or when the rows change (in number, or renumbered).
+// those right after the last setup, or when the rows change (in number, or renumbered: the water
+// is sorted by cell before every step, so in a flowing case that is most steps; GAMG carries
+// its hierarchy over a renumbering, hypre's cannot).
 //   solvers { p { solver PCG; preconditioner BoomerAMG; tolerance 1e-8; rebuildFactor 1.5; } }
 
 #include "PressureSolver.H"
