@@ -38,8 +38,9 @@ typename GrainPairs<Dim>::Saved GrainPairs<Dim>::save(const std::vector<label>& 
     Saved s;
     for (std::size_t o : order)
     {
+        const std::size_t c = active[o];
         s.keys.push_back(k[o]);
-        s.springs.push_back(spring[active[o]]);
+        s.springs.push_back(ids[first[c]] < ids[second[c]] ? spring[c] : Vector<Dim>(-spring[c]));
     }
     return s;
 }
@@ -53,7 +54,9 @@ void GrainPairs<Dim>::restore(const Saved& saved, const std::vector<label>& ids)
     {
         const std::uint64_t k = key(ids[first[c]], ids[second[c]]);
         const auto it = std::lower_bound(saved.keys.begin(), saved.keys.end(), k);
-        spring[c] = it != saved.keys.end() && *it == k ? saved.springs[it - saved.keys.begin()] : Vector<Dim>::Zero();
+        const bool found = it != saved.keys.end() && *it == k;
+        const Vector<Dim> fromLowerId = found ? saved.springs[std::size_t(it - saved.keys.begin())] : Vector<Dim>::Zero();
+        spring[c] = ids[first[c]] < ids[second[c]] ? fromLowerId : Vector<Dim>(-fromLowerId);
     }
 }
 

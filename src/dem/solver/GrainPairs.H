@@ -38,11 +38,14 @@ struct GrainPairs
     // are carried over by save() before (and before any reordering of the grains) and restore() after.
     void rebuild(const std::vector<Vector<Dim>>& x, const std::vector<double>& r, double skin);
 
-    // Springs of touching pairs, keyed by ids (for restarts and rebuilds).
+    // Springs of touching pairs, keyed by ids (for restarts and rebuilds). A pair's spring is
+    // the slip of `first` against `second` and changes sign with their order; saved, it is the
+    // lower id's against the higher's, so that it survives a reordering of the grains (the sort
+    // by cell, a decomposition) that puts the pair the other way round.
     struct Saved
     {
         std::vector<std::uint64_t> keys;   // sorted
-        std::vector<Vector<Dim>> springs;
+        std::vector<Vector<Dim>> springs;  // of the lower id against the higher
     };
     Saved save(const std::vector<label>& ids) const;
     void restore(const Saved& saved, const std::vector<label>& ids);
