@@ -9,6 +9,7 @@ sphdem_library(dem
         solver/DemSettings.C
         solver/GrainPairs.C
         solver/WallContactHistory.C
+        solver/ContactHistoryFile.C
         solver/DemSolver.C
     DEPENDS
         particles

@@ -1,4 +1,5 @@
 #include "DemSolver.H"
+#include "ContactHistoryFile.H"
 
 #include "contact/ContactForce.H"
 #include "dictionary/Dictionary.H"
@@ -663,52 +664,28 @@ template<int Dim>
 void DemSolver<Dim>::writeContactHistory(const fs::path& setDir) const
 {
     const auto saved = pairs_.save(grains_.id());
-    Dictionary d = Dictionary::withHeader("contactHistory");
-    TokenList pairIds{Token::punct('(')}, pairSprings{Token::punct('(')}, wallKeys{Token::punct('(')},
-        wallSprings{Token::punct('(')};
+    ContactHistoryFile<Dim> file;
     for (std::size_t k = 0; k < saved.keys.size(); ++k)
-    {
-        pairIds.push_back(toTokens(label(saved.keys[k] >> 32))[0]);
-        pairIds.push_back(toTokens(label(saved.keys[k] & 0xffffffffu))[0]);
-        const TokenList s = toTokens(saved.springs[k]);
-        pairSprings.insert(pairSprings.end(), s.begin(), s.end());
-    }
-    for (std::size_t k = 0; k < wallHistory_.keys.size(); ++k)
-    {
-        const auto& [id, wall, feature] = wallHistory_.keys[k];
-        for (label v : {label(id), label(wall), label(feature)}) wallKeys.push_back(toTokens(v)[0]);
-        const TokenList s = toTokens(wallHistory_.springs[k]);
-        wallSprings.insert(wallSprings.end(), s.begin(), s.end());
-    }
-    for (TokenList* t : {&pairIds, &pairSprings, &wallKeys, &wallSprings}) t->push_back(Token::punct(')'));
-    d.set("grainPairs", pairIds);          // id pairs of touching grains
-    d.set("grainPairSprings", pairSprings);
-    d.set("wallContacts", wallKeys);       // grain id, wall index, feature
-    d.set("wallContactSprings", wallSprings);
-    d.writeFile(setDir / "contactHistory");
+        file.grainPairs.push_back({label(saved.keys[k] >> 32), label(saved.keys[k] & 0xffffffffu)});
+    file.grainPairSprings = saved.springs;
+    for (const auto& [id, wall, feature] : wallHistory_.keys) file.wallContacts.push_back({id, label(wall), label(feature)});
+    file.wallContactSprings = wallHistory_.springs;
+    file.write(setDir / "contactHistory");
 }
 
 template<int Dim>
 void DemSolver<Dim>::readContactHistory(const fs::path& file)
 {
-    const Dictionary d = Dictionary::read(file);
-    const auto ids = d.get<std::vector<label>>("grainPairs");
-    const auto springs = d.get<std::vector<Vector<Dim>>>("grainPairSprings");
-    const auto wallKeys = d.get<std::vector<label>>("wallContacts");
-    const auto wallSprings = d.get<std::vector<Vector<Dim>>>("wallContactSprings");
-    if (ids.size() != 2 * springs.size() || wallKeys.size() != 3 * wallSprings.size())
-        throw FatalError(file.string(), 0, "the id and spring lists have different lengths (a damaged file)");
+    // Merged into an empty history: sorted by key, as a decomposed run's pieces need to be.
+    ContactHistoryFile<Dim> history;
+    history.merge(ContactHistoryFile<Dim>::read(file));
     typename GrainPairs<Dim>::Saved saved;
-    for (std::size_t k = 0; k < springs.size(); ++k)
-    {
-        saved.keys.push_back(GrainPairs<Dim>::key(ids[2 * k], ids[2 * k + 1]));
-        saved.springs.push_back(springs[k]);
-    }
+    for (const auto& [a, b] : history.grainPairs) saved.keys.push_back(GrainPairs<Dim>::key(a, b));
+    saved.springs = history.grainPairSprings;
     pairs_.restore(saved, grains_.id());
     std::vector<typename WallContactHistory<Dim>::Key> keys;
-    for (std::size_t k = 0; k < wallSprings.size(); ++k)
-        keys.emplace_back(wallKeys[3 * k], int(wallKeys[3 * k + 1]), long(wallKeys[3 * k + 2]));
-    wallHistory_.store(keys, wallSprings);
+    for (const auto& [id, wall, feature] : history.wallContacts) keys.emplace_back(id, int(wall), long(feature));
+    wallHistory_.store(keys, history.wallContactSprings);
 }
 
 template class DemSolver<2>;

@@ -1,0 +1,52 @@
+#pragma once
+// <time>/<grains>/contactHistory: the tangential springs of the contacts that exist when a time is
+// written, keyed by grain ids (not indices), so that a restart, a reordering or a decomposition
+// into subdomains keeps every contact's history with its grains.
+
+#include "primitives/Vector.H"
+
+#include <array>
+#include <filesystem>
+#include <vector>
+
+namespace sphdem
+{
+
+template<int Dim>
+struct ContactHistoryFile
+{
+    std::vector<std::array<label, 2>> grainPairs;  // ids of touching grains
+    std::vector<Vector<Dim>> grainPairSprings;       // of the lower id against the higher
+    std::vector<std::array<label, 3>> wallContacts;  // grain id, wall index, feature
+    std::vector<Vector<Dim>> wallContactSprings;
+
+    void write(const std::filesystem::path& file) const;
+    // FatalError naming the file when its lists do not match.
+    static ContactHistoryFile read(const std::filesystem::path& file);
+
+    // The contacts that involve a grain `owned` says is kept (a pair when either grain is).
+    template<class Owned>
+    ContactHistoryFile subset(Owned owned) const;
+    // Adds `other`'s contacts that are not already present (a pair held by the subdomains of both
+    // its grains is kept once) and sorts the lists by their keys.
+    void merge(const ContactHistoryFile& other);
+};
+
+template<int Dim>
+template<class Owned>
+ContactHistoryFile<Dim> ContactHistoryFile<Dim>::subset(Owned owned) const
+{
+    ContactHistoryFile part;
+    for (std::size_t k = 0; k < grainPairs.size(); ++k)
+        if (owned(grainPairs[k][0]) || owned(grainPairs[k][1]))
+            part.grainPairs.push_back(grainPairs[k]), part.grainPairSprings.push_back(grainPairSprings[k]);
+    for (std::size_t k = 0; k < wallContacts.size(); ++k)
+        if (owned(wallContacts[k][0]))
+            part.wallContacts.push_back(wallContacts[k]), part.wallContactSprings.push_back(wallContactSprings[k]);
+    return part;
+}
+
+extern template struct ContactHistoryFile<2>;
+extern template struct ContactHistoryFile<3>;
+
+}  // namespace sphdem
