@@ -1,5 +1,6 @@
 #include "HypreAmgSolver.H"
 #include "error/FatalError.H"
+#include "parallel/MpiSingleton.H"
 
 #include <HYPRE.h>
 #include <HYPRE_krylov.h>
@@ -14,23 +15,16 @@ namespace sphdem
 
 namespace
 {
-// hypre needs MPI; a single process initialises it itself (no mpirun) and finalises it at exit.
+// hypre needs MPI; a single process initialises it itself (no mpirun). HYPRE_Finalize, registered
+// after MPI's finaliser, runs before it.
 void ensureMpi()
 {
-    int initialised = 0;
-    MPI_Initialized(&initialised);
-    if (initialised) return;
-    if (MPI_Init(nullptr, nullptr) != MPI_SUCCESS) throw FatalError("BoomerAMG: MPI could not be initialised");
+    static bool hypreInitialised = false;
+    ensureMpiInitialised("BoomerAMG");
+    if (hypreInitialised) return;
+    hypreInitialised = true;
     HYPRE_Init();
-    std::atexit([] {
-        int finalised = 0;
-        MPI_Finalized(&finalised);
-        if (!finalised)
-        {
-            HYPRE_Finalize();
-            MPI_Finalize();
-        }
-    });
+    std::atexit([] { HYPRE_Finalize(); });
 }
 
 // Does nothing: lets PCG run with the hierarchy of an earlier matrix.
