@@ -19,6 +19,7 @@ add_test(NAME everyProgramHelpAndVersion
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testEveryProgram.sh
                  $<TARGET_FILE:createParticles> $<TARGET_FILE:setPorosity> $<TARGET_FILE:isphDem> $<TARGET_FILE:sphdemDictionary>
                  $<TARGET_FILE:sphdemListTimes> $<TARGET_FILE:sphdemToVTK> $<TARGET_FILE:sphdemPostProcess>
+                 $<TARGET_FILE:decomposePar> $<TARGET_FILE:reconstructPar>
                  ${PROJECT_BINARY_DIR}/utilities/postProcessing/scourProfile/scourProfile
                  ${PROJECT_BINARY_DIR}/utilities/miscellaneous/checkCase/checkCase)
 set_tests_properties(everyProgramHelpAndVersion PROPERTIES LABELS utilities)
@@ -36,3 +37,11 @@ set_tests_properties(sphdemPostProcessReproducesTheRun PROPERTIES LABELS utiliti
 # checkCase on every tutorial: createParticles' counts, a stable step, the case untouched; overlaps refused.
 add_test(NAME checkCaseOnEveryTutorial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testCheckCase.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(checkCaseOnEveryTutorial PROPERTIES LABELS utilities)
+
+# decomposePar and reconstructPar on a short granular collapse: the merged time is the written
+# one, a run continued from it follows the original's to round-off; bad input refused.
+add_test(NAME decomposeParReconstructPar
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testDecomposePar.sh ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/granularCollapse
+                 $<TARGET_FILE:createParticles> $<TARGET_FILE:isphDem> $<TARGET_FILE:decomposePar>
+                 $<TARGET_FILE:reconstructPar> $<TARGET_FILE:sphdemDictionary>)
+set_tests_properties(decomposeParReconstructPar PROPERTIES LABELS utilities)

@@ -69,11 +69,17 @@ bool inRange(double t, const Range& r)
 
 std::vector<std::pair<double, std::string>> select(const ArgList& args, bool zeroOptional)
 {
-    auto all = Time::timeDirectories(args.caseDir());
+    return select(args, args.caseDir(), zeroOptional);
+}
+
+std::vector<std::pair<double, std::string>> select(const ArgList& args, const std::filesystem::path& directory,
+                                                   bool zeroOptional)
+{
+    auto all = Time::timeDirectories(directory);
     if (zeroOptional && !args.found("withZero"))
         all.erase(std::remove_if(all.begin(), all.end(), [](const auto& t) { return t.first == 0; }), all.end());
     if (all.empty())
-        throw FatalError(args.caseDir().string(), 0,
+        throw FatalError(directory.string(), 0,
                          zeroOptional && !args.found("withZero") ? "the case has no time directory but 0 (-withZero lists it)"
                                                                  : "the case has no time directory");
     if (args.found("latestTime")) return {all.back()};
@@ -82,7 +88,7 @@ std::vector<std::pair<double, std::string>> select(const ArgList& args, bool zer
     std::vector<std::pair<double, std::string>> chosen;
     for (const auto& t : all)
         if (std::any_of(wanted.begin(), wanted.end(), [&](const Range& r) { return inRange(t.first, r); })) chosen.push_back(t);
-    if (chosen.empty()) throw FatalError("-time '" + args.option("time") + "': no time directory of the case matches");
+    if (chosen.empty()) throw FatalError("-time '" + args.option("time") + "': no time directory of " + directory.string() + " matches");
     return chosen;
 }
 

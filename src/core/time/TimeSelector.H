@@ -4,6 +4,7 @@
 // -latestTime, and with -withZero also the 0 directory, which is left out by default where a
 // utility says so (the initial state, as foamListTimes leaves it out).
 
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,9 @@ void addOptions(ArgList& args, const std::string& verb, bool zeroOptional = fals
 // The case's time directories the options select, in time order: (value, directory name).
 // Throws a FatalError when the case has none or the selection matches none.
 std::vector<std::pair<double, std::string>> select(const ArgList& args, bool zeroOptional = false);
+// The same among the time directories of `directory` (a decomposed case's processor0).
+std::vector<std::pair<double, std::string>> select(const ArgList& args, const std::filesystem::path& directory,
+                                                   bool zeroOptional = false);
 
 }  // namespace timeSelector
 

@@ -28,6 +28,8 @@ public:
     virtual void resize(std::size_t n) = 0;
     // new[i] = old[order[i]]
     virtual void permute(const std::vector<std::size_t>& order) = 0;
+    // Appends the values of `tail`, a field of the same type (another subdomain's piece).
+    virtual void append(const ParticleFieldBase& tail) = 0;
     virtual std::unique_ptr<ParticleFieldBase> clone() const = 0;
 
 private:
@@ -63,6 +65,11 @@ public:
 #pragma omp parallel for schedule(static) if (worthThreading(order.size()))
         for (long i = 0; i < long(order.size()); ++i) scratch_[std::size_t(i)] = data_[order[std::size_t(i)]];
         data_.swap(scratch_);
+    }
+    void append(const ParticleFieldBase& tail) override
+    {
+        const auto& values = static_cast<const ParticleField<T>&>(tail).data_;
+        data_.insert(data_.end(), values.begin(), values.end());
     }
     std::unique_ptr<ParticleFieldBase> clone() const override { return std::make_unique<ParticleField<T>>(*this); }
 

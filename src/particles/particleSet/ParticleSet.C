@@ -1,6 +1,8 @@
 #include "ParticleSet.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
+#include <algorithm>
+
 namespace sphdem
 {
 
@@ -53,6 +55,21 @@ std::size_t ParticleSet<Dim>::append(std::size_t n)
     auto& ids = id_->data();
     for (std::size_t i = first; i < first + n; ++i) ids[i] = nextId_++;
     return first;
+}
+
+template<int Dim>
+void ParticleSet<Dim>::append(const ParticleSet& other, const std::string& source)
+{
+    const auto fieldsOf = [](const ParticleSet& s) {
+        std::map<std::string, FieldType> types;
+        for (const auto& [name, f] : s.fields_) types.emplace(name, f->type());
+        return types;
+    };
+    if (other.kind_ != kind_ || fieldsOf(other) != fieldsOf(*this))
+        throw FatalError(source, 0, "particle set '" + other.name_ + "' has another kind or other fields than the '" + name_
+                                        + "' it is merged with");
+    for (auto& [name, f] : fields_) f->append(*other.fields_.at(name));
+    nextId_ = std::max(nextId_, other.nextId_);
 }
 
 template<int Dim>

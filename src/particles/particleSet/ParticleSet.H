@@ -38,6 +38,10 @@ public:
 
     // Appends n particles with fresh ids (fields take their initial values); returns the first index.
     std::size_t append(std::size_t n);
+    // Appends the particles of `other`, a set of the same name, kind and fields (another
+    // subdomain's piece of this set), ids and all; nextId becomes the larger. FatalError naming
+    // `source` if the fields differ.
+    void append(const ParticleSet& other, const std::string& source);
     // Keeps the particles whose flag is true (e.g. removal at an outlet), preserving order.
     void keep(const std::vector<char>& flags);
     // Reorders every field: new[i] = old[order[i]] (ids travel with their particles).

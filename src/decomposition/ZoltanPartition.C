@@ -1,0 +1,123 @@
+#include "ZoltanPartition.H"
+#include "error/FatalError.H"
+#include "parallel/MpiSingleton.H"
+
+#include <zoltan.h>
+
+#include <memory>
+#include <string>
+
+namespace sphdem
+{
+
+namespace
+{
+
+template<int Dim>
+struct Points
+{
+    const std::vector<Vector<Dim>>& x;
+    const std::vector<double>& w;
+};
+
+// Zoltan's query functions: the objects are the points, their global id is their index.
+template<int Dim>
+int count(void* data, int* ierr)
+{
+    *ierr = ZOLTAN_OK;
+    return int(static_cast<Points<Dim>*>(data)->x.size());
+}
+
+template<int Dim>
+void list(void* data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int weightDim, float* weights, int* ierr)
+{
+    const auto& p = *static_cast<Points<Dim>*>(data);
+    for (std::size_t i = 0; i < p.x.size(); ++i)
+    {
+        gids[i] = lids[i] = ZOLTAN_ID_TYPE(i);
+        if (weightDim > 0) weights[i] = float(p.w[i]);
+    }
+    *ierr = ZOLTAN_OK;
+}
+
+template<int Dim>
+int dimension(void*, int* ierr)
+{
+    *ierr = ZOLTAN_OK;
+    return Dim;
+}
+
+template<int Dim>
+void coordinates(void* data, int, int, int n, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids, int, double* out, int* ierr)
+{
+    const auto& p = *static_cast<Points<Dim>*>(data);
+    for (int k = 0; k < n; ++k)
+        for (int d = 0; d < Dim; ++d) out[Dim * k + d] = p.x[lids[k]][d];
+    *ierr = ZOLTAN_OK;
+}
+
+struct ZoltanDeleter
+{
+    void operator()(Zoltan_Struct* z) const { Zoltan_Destroy(&z); }
+};
+
+void set(Zoltan_Struct* z, const std::string& name, const std::string& value)
+{
+    if (Zoltan_Set_Param(z, name.c_str(), value.c_str()) != ZOLTAN_OK)
+        throw FatalError("Zoltan refused its parameter " + name + " = " + value);
+}
+
+template<int Dim>
+std::unique_ptr<Zoltan_Struct, ZoltanDeleter> configure(Points<Dim>& points, const DecompositionSettings& s)
+{
+    std::unique_ptr<Zoltan_Struct, ZoltanDeleter> z(Zoltan_Create(MPI_COMM_SELF));
+    set(z.get(), "DEBUG_LEVEL", "0");
+    set(z.get(), "NUM_GID_ENTRIES", "1");
+    set(z.get(), "NUM_LID_ENTRIES", "1");
+    set(z.get(), "OBJ_WEIGHT_DIM", "1");
+    set(z.get(), "NUM_GLOBAL_PARTS", std::to_string(s.subdomains));
+    set(z.get(), "RETURN_LISTS", "PARTS");
+    set(z.get(), "IMBALANCE_TOL", std::to_string(s.imbalanceTolerance));
+    // Kept, so that the owner of any point (an inlet's new particle, a ghost's rank) can be asked.
+    set(z.get(), "KEEP_CUTS", "1");
+    for (const auto& [name, value] : s.method->zoltanParameters()) set(z.get(), name, value);
+    Zoltan_Set_Num_Obj_Fn(z.get(), &count<Dim>, &points);
+    Zoltan_Set_Obj_List_Fn(z.get(), &list<Dim>, &points);
+    Zoltan_Set_Num_Geom_Fn(z.get(), &dimension<Dim>, &points);
+    Zoltan_Set_Geom_Multi_Fn(z.get(), &coordinates<Dim>, &points);
+    return z;
+}
+
+}  // namespace
+
+template<int Dim>
+std::vector<int> partitionPoints(const std::vector<Vector<Dim>>& x, const std::vector<double>& w,
+                                 const DecompositionSettings& settings)
+{
+    std::vector<int> part(x.size(), 0);
+    if (settings.subdomains == 1 || x.empty()) return part;
+    ensureMpiInitialised("Zoltan");
+    float version = 0;
+    if (Zoltan_Initialize(0, nullptr, &version) != ZOLTAN_OK) throw FatalError("Zoltan could not be initialised");
+    Points<Dim> points{x, w};
+    auto z = configure(points, settings);
+    int changes = 0, gidEntries = 0, lidEntries = 0, nImport = 0, nExport = 0;
+    ZOLTAN_ID_PTR importGids = nullptr, importLids = nullptr, exportGids = nullptr, exportLids = nullptr;
+    int *importProcs = nullptr, *importParts = nullptr, *exportProcs = nullptr, *exportParts = nullptr;
+    const int rc = Zoltan_LB_Partition(z.get(), &changes, &gidEntries, &lidEntries, &nImport, &importGids, &importLids,
+                                       &importProcs, &importParts, &nExport, &exportGids, &exportLids, &exportProcs,
+                                       &exportParts);
+    if (rc != ZOLTAN_OK && rc != ZOLTAN_WARN)
+        throw FatalError(settings.file.string(), 0, "Zoltan's " + settings.methodName + " partition failed (code "
+                                                        + std::to_string(rc) + ")");
+    // With RETURN_LISTS PARTS the export lists hold every point with its part.
+    for (int k = 0; k < nExport; ++k) part[exportLids[k]] = exportParts[k];
+    Zoltan_LB_Free_Part(&importGids, &importLids, &importProcs, &importParts);
+    Zoltan_LB_Free_Part(&exportGids, &exportLids, &exportProcs, &exportParts);
+    return part;
+}
+
+template std::vector<int> partitionPoints<2>(const std::vector<Vector<2>>&, const std::vector<double>&, const DecompositionSettings&);
+template std::vector<int> partitionPoints<3>(const std::vector<Vector<3>>&, const std::vector<double>&, const DecompositionSettings&);
+
+}  // namespace sphdem

@@ -1,0 +1,1 @@
+sphdem_test(testDecomposition SOURCES testDecomposition.C DEPENDS decomposition LABELS decomposition)

@@ -1,0 +1,1 @@
+sphdem_application(decomposePar SOURCES decomposePar.C DEPENDS decomposition)

@@ -1,0 +1,115 @@
+// decomposePar: cuts a case's time into the subdomains of system/decomposeParDict, as OpenFOAM's
+// decomposePar does: processor<N>/<time>/<set>/ with the particles each subdomain owns (every set
+// cut by the same subdomains, balanced by the sets' weights), their contact histories and
+// uniform/. By default the start time of controlDict; -time and -latestTime choose others. A case
+// already decomposed is refused unless -force, which removes the old processor directories once
+// the new decomposition has been computed.
+
+#include "CaseDecomposition.H"
+#include "error/FatalError.H"
+#include "global/ArgList.H"
+#include "profiling/PhaseTimers.H"
+#include "time/Time.H"
+#include "time/TimeSelector.H"
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+using namespace sphdem;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+// OpenFOAM's summary: each subdomain's particles, then the largest weight against the mean.
+void report(const std::vector<SubdomainSummary>& summary)
+{
+    double total = 0, largest = 0;
+    for (std::size_t p = 0; p < summary.size(); ++p)
+    {
+        std::cout << "\nProcessor " << p << "\n    Number of particles:";
+        for (const auto& [set, n] : summary[p].particles) std::cout << ' ' << set << ' ' << n;
+        std::cout << "\n    Weight: " << summary[p].weight << '\n';
+        total += summary[p].weight;
+        largest = std::max(largest, summary[p].weight);
+    }
+    const double mean = total / double(summary.size());
+    std::cout << "\nLargest subdomain weight = " << largest << " (" << std::fixed << std::setprecision(1)
+              << (mean > 0 ? 100 * (largest / mean - 1) : 0.0) << "% above the mean)" << std::defaultfloat
+              << std::setprecision(6) << '\n';
+}
+
+std::vector<std::pair<double, std::string>> selectedTimes(const ArgList& args, const Time& time)
+{
+    if (args.found("time") || args.found("latestTime")) return timeSelector::select(args);
+    if (!fs::is_directory(time.timePath()))
+        throw FatalError(time.timePath().string(), 0, "start time directory not found (run createParticles first)");
+    return {{time.value(), time.timeName()}};
+}
+
+template<int Dim>
+void decompose(const ArgList& args, const DecompositionSettings& settings, const Time& time, PhaseTimers& timers)
+{
+    const fs::path caseDir = args.caseDir();
+    const StreamFormat format = time.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
+    const int existing = processorCount(caseDir);
+    bool removed = existing == 0;
+    for (const auto& [value, name] : selectedTimes(args, time))
+    {
+        std::cout << "\nDecomposing time = " << name << '\n';
+        DecomposedTime<Dim> cut;
+        {
+            PhaseTimers::Scope s(timers, timers.phase("decomposition"));
+            cut = decomposeTime<Dim>(caseDir, name, settings);
+        }
+        PhaseTimers::Scope s(timers, timers.phase("output"));
+        if (!removed)
+        {
+            std::cout << "Removing " << existing << " existing processor directories (-force)\n";
+            for (int p = 0; p < existing; ++p) fs::remove_all(processorDirectory(caseDir, p));
+            removed = true;
+        }
+        report(writeSubdomains(caseDir, cut, settings, format));
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        ArgList args("decomposePar", "Cuts a case's time into the subdomains of system/decomposeParDict (processor<N>/<time>/).");
+        args.addDictOption("system/decomposeParDict");
+        timeSelector::addOptions(args, "decompose");
+        args.addBoolOption("force", "remove the processor directories of an earlier decomposition");
+        args.addNote("Without -time or -latestTime the start time of system/controlDict is decomposed.\n"
+                     "Methods: rcb, rib, hsfc (Zoltan's geometric partitioners); see doc/parallel.md.\n"
+                     "reconstructPar merges processor times back.");
+        if (!args.parse(argc, argv)) return 0;
+        args.printBanner(std::cout);
+        const auto start = std::chrono::steady_clock::now();
+        const DecompositionSettings settings = DecompositionSettings::read(args.dictPath());
+        const Time time(args.caseDir());
+        const int existing = processorCount(args.caseDir());
+        if (existing > 0 && !args.found("force"))
+            throw FatalError(processorDirectory(args.caseDir(), 0).string(), 0,
+                             "the case is already decomposed into " + std::to_string(existing)
+                                 + " subdomains: use -force to remove them and decompose again");
+        std::cout << "Decomposing into " << settings.subdomains << " subdomains by " << settings.method->describe()
+                  << " (" << settings.methodName << ")\n";
+        PhaseTimers timers;
+        const auto times = selectedTimes(args, time);
+        if (timeDirectoryDimension(args.caseDir() / times.front().second) == 2) decompose<2>(args, settings, time, timers);
+        else decompose<3>(args, settings, time, timers);
+        timers.report(std::cout, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        std::cout << "\nEnd\n";
+        return 0;
+    }
+    catch (const std::exception& e)
+    {
+        return reportFatalError(e);
+    }
+}

@@ -1,0 +1,1 @@
+sphdem_application(reconstructPar SOURCES reconstructPar.C DEPENDS decomposition)
