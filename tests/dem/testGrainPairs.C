@@ -1,10 +1,15 @@
 // The tangential spring of a grain pair is the slip of the pair's first grain against its second:
 // carried across a rebuild that reorders the grains (the sort by cell every 25 steps, a
-// decomposition), it must change sign when the pair comes out the other way round.
+// decomposition), it must change sign when the pair comes out the other way round. The contact
+// history file keeps it by ids, of the lower id against the higher.
 
+#include "solver/ContactHistoryFile.H"
 #include "solver/GrainPairs.H"
+#include "testHelpers.H"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 using namespace sphdem;
 
@@ -29,4 +34,38 @@ TEST(GrainPairs, aSpringKeepsItsDirectionWhenAReorderingSwapsThePair)
     pairs.rebuild({Vector<2>(0, 0), Vector<2>(0.0019, 0)}, r, 1e-4);
     pairs.restore(again, ids);
     EXPECT_EQ(pairs.spring[0], Vector<2>(0, 1e-6));
+}
+
+// A contactHistory written before its `pairSprings` entry holds each pair's spring of the grain
+// first in memory, i.e. in the set's written order: read with that order, a pair whose higher id
+// came first is turned, the others kept.
+TEST(ContactHistoryFile, anOlderFileIsTurnedByTheWrittenOrder)
+{
+    const auto dir = test::scratchDirectory("contactHistoryOlder");
+    std::ofstream(dir / "contactHistory") << "grainPairs (3 7 1 2); grainPairSprings ((1e-6 0) (0 2e-6));\n"
+                                             "wallContacts (); wallContactSprings ();\n";
+    auto h = ContactHistoryFile<2>::read(dir / "contactHistory");
+    EXPECT_FALSE(h.lowerIdFirst);
+    h.orientByIds({7, 1, 2, 3});  // 7 was before 3 in memory, 1 before 2
+    EXPECT_EQ(h.grainPairSprings[0], Vector<2>(-1e-6, 0));
+    EXPECT_EQ(h.grainPairSprings[1], Vector<2>(0, 2e-6));
+    h.write(dir / "contactHistory");
+    const auto again = ContactHistoryFile<2>::read(dir / "contactHistory");
+    EXPECT_TRUE(again.lowerIdFirst);
+    EXPECT_EQ(again.grainPairSprings, h.grainPairSprings);
+}
+
+// Ids that GrainPairs could not look up in the file's order are refused, naming the entry.
+TEST(ContactHistoryFile, damagedIdsAreRefused)
+{
+    const auto dir = test::scratchDirectory("contactHistoryDamaged");
+    for (const std::string pairs : {"(9 5)", "(-1 5)", "(1 2 1 2)"})
+    {
+        std::ofstream(dir / "contactHistory") << "pairSprings lowerIdFirst; grainPairs " << pairs << "; grainPairSprings ("
+                                              << (pairs.size() > 6 ? "(0 0) (0 0)" : "(0 0)") << ");\n"
+                                              << "wallContacts (); wallContactSprings ();\n";
+        const std::string e = test::errorOf([&] { ContactHistoryFile<2>::read(dir / "contactHistory"); });
+        EXPECT_NE(e.find("grainPairs"), std::string::npos) << pairs << ": " << e;
+        EXPECT_NE(e.find("contactHistory"), std::string::npos) << e;
+    }
 }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
+#include <unordered_map>
 
 namespace sphdem
 {
@@ -49,12 +51,33 @@ template<int Dim>
 void ContactHistoryFile<Dim>::write(const fs::path& file) const
 {
     Dictionary d = Dictionary::withHeader("contactHistory");
+    d.set("pairSprings", std::string("lowerIdFirst"));
     d.set("grainPairs", idList(grainPairs));
     d.set("grainPairSprings", springList<Dim>(grainPairSprings));
     d.set("wallContacts", idList(wallContacts));
     d.set("wallContactSprings", springList<Dim>(wallContactSprings));
     d.writeFile(file);
 }
+
+namespace
+{
+// Pairs (lower, higher) of ids >= 0 that GrainPairs::key orders as the file does, each once;
+// wall contacts of grain ids and wall indices >= 0, each once.
+void checkIds(const Dictionary& d, const std::vector<std::array<label, 2>>& pairs,
+              const std::vector<std::array<label, 3>>& walls)
+{
+    const auto refuse = [&](const std::string& key, const std::string& what) {
+        throw FatalError(d.file(), d.find(key)->line, "entry '" + key + "': " + what + " (a damaged file)");
+    };
+    for (const auto& [a, b] : pairs)
+        if (a < 0 || a >= b || b > label(0xffffffffu))
+            refuse("grainPairs", "expected pairs of grain ids (lower higher), found (" + std::to_string(a) + " " + std::to_string(b) + ")");
+    if (std::set<std::array<label, 2>>(pairs.begin(), pairs.end()).size() != pairs.size()) refuse("grainPairs", "a pair is listed twice");
+    for (const auto& [id, wall, feature] : walls)
+        if (id < 0 || wall < 0) refuse("wallContacts", "expected (grain id, wall index, feature) >= 0, found (" + std::to_string(id) + " " + std::to_string(wall) + " ...)");
+    if (std::set<std::array<label, 3>>(walls.begin(), walls.end()).size() != walls.size()) refuse("wallContacts", "a contact is listed twice");
+}
+}  // namespace
 
 template<int Dim>
 ContactHistoryFile<Dim> ContactHistoryFile<Dim>::read(const fs::path& file)
@@ -69,7 +92,26 @@ ContactHistoryFile<Dim> ContactHistoryFile<Dim>::read(const fs::path& file)
         throw FatalError(file.string(), 0, "the id and spring lists have different lengths (a damaged file)");
     h.grainPairs = idTuples<2>(ids);
     h.wallContacts = idTuples<3>(wallIds);
+    checkIds(d, h.grainPairs, h.wallContacts);
+    if (d.found("pairSprings") && d.get<std::string>("pairSprings") != "lowerIdFirst")
+        throw FatalError(file.string(), d.find("pairSprings")->line, "entry 'pairSprings': expected lowerIdFirst, found "
+                                                                         + d.get<std::string>("pairSprings"));
+    h.lowerIdFirst = d.found("pairSprings");
     return h;
+}
+
+template<int Dim>
+void ContactHistoryFile<Dim>::orientByIds(const std::vector<label>& inFileOrder)
+{
+    if (lowerIdFirst) return;
+    std::unordered_map<label, std::size_t> position;
+    for (std::size_t i = 0; i < inFileOrder.size(); ++i) position.emplace(inFileOrder[i], i);
+    for (std::size_t k = 0; k < grainPairs.size(); ++k)
+    {
+        const auto a = position.find(grainPairs[k][0]), b = position.find(grainPairs[k][1]);
+        if (a != position.end() && b != position.end() && a->second > b->second) grainPairSprings[k] = -grainPairSprings[k];
+    }
+    lowerIdFirst = true;
 }
 
 namespace
@@ -92,6 +134,8 @@ void mergeSorted(std::vector<Key>& keys, std::vector<Spring>& springs, const std
 template<int Dim>
 void ContactHistoryFile<Dim>::merge(const ContactHistoryFile& other)
 {
+    if (!lowerIdFirst || !other.lowerIdFirst)
+        throw FatalError("contact histories are merged only once their springs are turned by ids (orientByIds)");
     mergeSorted(grainPairs, grainPairSprings, other.grainPairs, other.grainPairSprings);
     mergeSorted(wallContacts, wallContactSprings, other.wallContacts, other.wallContactSprings);
 }

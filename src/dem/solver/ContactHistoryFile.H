@@ -20,9 +20,18 @@ struct ContactHistoryFile
     std::vector<std::array<label, 3>> wallContacts;  // grain id, wall index, feature
     std::vector<Vector<Dim>> wallContactSprings;
 
+    // Pair springs are of the lower id against the higher (`pairSprings lowerIdFirst;`). Files
+    // written before that entry hold each spring of the grain first in memory, that is in the
+    // set's written order: `inFileOrder` is that order's ids, to turn them the same way.
+    bool lowerIdFirst = true;
+
     void write(const std::filesystem::path& file) const;
-    // FatalError naming the file when its lists do not match.
+    // FatalError naming the file and entry when its lists do not match or an id pair is not
+    // (lower, higher) of ids >= 0, or is listed twice.
     static ContactHistoryFile read(const std::filesystem::path& file);
+    // Turns the springs of a file written before `pairSprings` to the lower id's against the
+    // higher; `inFileOrder` are the grains' ids in the order the set was written with it.
+    void orientByIds(const std::vector<label>& inFileOrder);
 
     // The contacts that involve a grain `owned` says is kept (a pair when either grain is).
     template<class Owned>

@@ -1,5 +1,4 @@
 #include "DemSolver.H"
-#include "ContactHistoryFile.H"
 
 #include "contact/ContactForce.H"
 #include "dictionary/Dictionary.H"
@@ -83,6 +82,15 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
         throw FatalError(dict.file(), dict.find("deltaT")->line, dict.where("deltaT") + ": " + str(settings_.fixedDeltaT)
                          + " s exceeds the stable step " + str(rollingLimit_) + " s of the viscous rolling resistance");
 
+    // The contact history is read while the grains are in their written order, which turns the
+    // springs of an older file (see ContactHistoryFile), and restored once the pairs are built.
+    const fs::path historyFile = historyDir.empty() ? fs::path() : historyDir / "contactHistory";
+    ContactHistoryFile<Dim> history;
+    if (!historyFile.empty() && fs::exists(historyFile))
+    {
+        history = ContactHistoryFile<Dim>::read(historyFile);
+        history.orientByIds(grains_.id());
+    }
     // A restart builds the neighbour list from the positions of the last build in the same grain
     // order, so it lists the same pairs in the same order as the uninterrupted run did.
     auto& origin = grains_.template field<Vector<Dim>>("verletOrigin");
@@ -92,7 +100,7 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
         pairs_.rebuild(origin, radius_, skin_);
     }
     else rebuildPairs(true);
-    if (!historyDir.empty() && fs::exists(historyDir / "contactHistory")) readContactHistory(historyDir / "contactHistory");
+    restoreContactHistory(history);
     if (!restarted) evaluateForces(0, nullptr);
     lost_.assign(grains_.size(), 0);
 }
@@ -674,11 +682,11 @@ void DemSolver<Dim>::writeContactHistory(const fs::path& setDir) const
 }
 
 template<int Dim>
-void DemSolver<Dim>::readContactHistory(const fs::path& file)
+void DemSolver<Dim>::restoreContactHistory(const ContactHistoryFile<Dim>& file)
 {
     // Merged into an empty history: sorted by key, as a decomposed run's pieces need to be.
     ContactHistoryFile<Dim> history;
-    history.merge(ContactHistoryFile<Dim>::read(file));
+    history.merge(file);
     typename GrainPairs<Dim>::Saved saved;
     for (const auto& [a, b] : history.grainPairs) saved.keys.push_back(GrainPairs<Dim>::key(a, b));
     saved.springs = history.grainPairSprings;

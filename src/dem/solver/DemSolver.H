@@ -11,6 +11,7 @@
 // rubble mound of stones that give their porosity and drag to the water but do not move, and
 // meet the other grains as contacts of infinite mass (as a wall would).
 
+#include "ContactHistoryFile.H"
 #include "GrainPairs.H"
 #include "DemSettings.H"
 #include "WallContactHistory.H"
@@ -109,7 +110,8 @@ private:
     bool isFixed(std::size_t i) const { return !fixed_.empty() && fixed_[i]; }
     // m_i m_j / (m_i + m_j), or the moving grain's mass against a fixed one (of either).
     double effectiveMass(const std::vector<scalar>& m, std::size_t i, std::size_t j) const;
-    void readContactHistory(const std::filesystem::path& file);
+    // The springs of a read contactHistory into the pairs built from the grains now.
+    void restoreContactHistory(const ContactHistoryFile<Dim>& history);
 
     ParticleSet<Dim>& grains_;
     DemSettings<Dim> settings_;
