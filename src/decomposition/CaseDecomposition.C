@@ -1,7 +1,6 @@
 #include "CaseDecomposition.H"
 #include "ZoltanPartition.H"
 #include "error/FatalError.H"
-#include "solver/ContactHistoryFile.H"
 
 #include <algorithm>
 #include <numeric>
@@ -64,23 +63,22 @@ std::vector<std::vector<int>> assignSubdomains(const std::vector<ParticleSet<Dim
     return parts;
 }
 
+// Subdomain p's piece of set s, with the contacts of its grains.
 template<int Dim>
-void writeSubdomainSet(const ParticleSet<Dim>& set, const std::vector<int>& part, int p, const fs::path& sourceSetDir,
-                       const fs::path& setDir, const std::string& location, StreamFormat format, SubdomainSummary& summary,
-                       double weight)
+void writeSubdomainSet(const DecomposedTime<Dim>& time, std::size_t s, int p, const fs::path& setDir, StreamFormat format,
+                       SubdomainSummary& summary, double weight)
 {
+    const ParticleSet<Dim>& set = time.sets[s];
     ParticleSet<Dim> piece(set);
     std::vector<char> mine(set.size());
-    for (std::size_t i = 0; i < set.size(); ++i) mine[i] = part[i] == p;
+    for (std::size_t i = 0; i < set.size(); ++i) mine[i] = time.subdomain[s][i] == p;
     piece.keep(mine);
-    writeParticleSet(piece, setDir, location, format);
+    writeParticleSet(piece, setDir, time.timeName + "/" + set.name(), format);
     summary.particles[set.name()] = piece.size();
     summary.weight += weight * double(piece.size());
-    if (!fs::exists(sourceSetDir / contactHistory)) return;
+    if (!time.history[s]) return;
     const std::unordered_set<label> owned(piece.id().begin(), piece.id().end());
-    ContactHistoryFile<Dim>::read(sourceSetDir / contactHistory)
-        .subset([&](label id) { return owned.count(id) > 0; })
-        .write(setDir / contactHistory);
+    time.history[s]->subset([&](label id) { return owned.count(id) > 0; }).write(setDir / contactHistory);
 }
 
 }  // namespace
@@ -112,12 +110,17 @@ template<int Dim>
 DecomposedTime<Dim> decomposeTime(const fs::path& caseDir, const std::string& timeName, const DecompositionSettings& settings)
 {
     const fs::path source = caseDir / timeName;
-    DecomposedTime<Dim> time{timeName, readTimeDirectory<Dim>(source), {}};
+    DecomposedTime<Dim> time{timeName, readTimeDirectory<Dim>(source), {}, {}};
     std::vector<std::string> names;
     for (const auto& set : time.sets)
     {
         checkSetFiles(set, source / set.name());
         names.push_back(set.name());
+        const fs::path file = source / set.name() / contactHistory;
+        auto& history = time.history.emplace_back();
+        if (!fs::exists(file)) continue;
+        history = ContactHistoryFile<Dim>::read(file);
+        history->orientByIds(set.id());  // the set as read: in its written order
     }
     settings.checkWeights(names, source.string());
     time.subdomain = assignSubdomains(time.sets, settings);
@@ -133,11 +136,8 @@ std::vector<SubdomainSummary> writeSubdomains(const fs::path& caseDir, const Dec
     for (int p = 0; p < settings.subdomains; ++p)
         writeTimeDirectory(processorDirectory(caseDir, p) / time.timeName, [&](const fs::path& tmp) {
             for (std::size_t s = 0; s < time.sets.size(); ++s)
-            {
-                const std::string& name = time.sets[s].name();
-                writeSubdomainSet(time.sets[s], time.subdomain[s], p, source / name, tmp / name, time.timeName + "/" + name,
-                                  format, summary[std::size_t(p)], settings.weight(name, time.sets[s].kind()));
-            }
+                writeSubdomainSet(time, s, p, tmp / time.sets[s].name(), format, summary[std::size_t(p)],
+                                  settings.weight(time.sets[s].name(), time.sets[s].kind()));
             copyUniform(source, tmp);
         });
     return summary;
@@ -200,7 +200,10 @@ void writeMergedHistory(const fs::path& caseDir, const std::string& timeName, in
     {
         const fs::path file = processorDirectory(caseDir, p) / timeName / set / contactHistory;
         if (!fs::exists(file)) continue;
-        history.merge(ContactHistoryFile<Dim>::read(file));
+        const auto piece = ContactHistoryFile<Dim>::read(file);
+        if (!piece.lowerIdFirst)
+            throw FatalError(file.string(), 0, "has no entry 'pairSprings' (written by an older decomposePar): decompose the case again");
+        history.merge(piece);
         any = true;
     }
     if (any) history.write(setDir / contactHistory);

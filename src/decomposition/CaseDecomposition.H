@@ -11,9 +11,11 @@
 
 #include "DecompositionSettings.H"
 #include "io/NativeFieldIO.H"
+#include "solver/ContactHistoryFile.H"
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,7 @@ struct DecomposedTime
     std::string timeName;
     std::vector<ParticleSet<Dim>> sets;
     std::vector<std::vector<int>> subdomain;  // of each particle of each set
+    std::vector<std::optional<ContactHistoryFile<Dim>>> history;  // of each set that has one
 };
 
 // Reads <case>/<time> and cuts it; FatalError (naming the file) for what it cannot carry over.

@@ -19,13 +19,13 @@ DecompositionSettings DecompositionSettings::read(const std::filesystem::path& d
     DecompositionSettings s;
     s.file = dictFile;
     s.subdomains = int(dict.getChecked<label>("numberOfSubdomains", [](label n) { return n >= 1 && n <= 1 << 20; },
-                                              "a number of subdomains >= 1"));
+                                              "a number of subdomains from 1 to 1048576"));
     s.methodName = dict.get<std::string>("method");
     const std::string coeffsName = s.methodName + "Coeffs";
     const Dictionary empty(coeffsName, dict.file(), &dict);
     const Dictionary* coeffs = dict.findDict(coeffsName);
     s.method = DecompositionMethod::Table::New("decomposition method", dict, "method", coeffs ? *coeffs : empty);
-    s.imbalanceTolerance = dict.getCheckedOrDefault<double>("imbalanceTolerance", 1.05, [](double t) { return t >= 1; },
+    s.imbalanceTolerance = dict.getCheckedOrDefault<double>("imbalanceTolerance", s.imbalanceTolerance, [](double t) { return t >= 1; },
                                                             "a ratio of largest to mean subdomain weight >= 1");
     if (const Dictionary* w = dict.findDict("weights"))
     {

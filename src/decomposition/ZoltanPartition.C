@@ -4,6 +4,7 @@
 
 #include <zoltan.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -71,6 +72,7 @@ template<int Dim>
 std::unique_ptr<Zoltan_Struct, ZoltanDeleter> configure(Points<Dim>& points, const DecompositionSettings& s)
 {
     std::unique_ptr<Zoltan_Struct, ZoltanDeleter> z(Zoltan_Create(MPI_COMM_SELF));
+    if (!z) throw FatalError("Zoltan could not create a partitioner");
     set(z.get(), "DEBUG_LEVEL", "0");
     set(z.get(), "NUM_GID_ENTRIES", "1");
     set(z.get(), "NUM_LID_ENTRIES", "1");
@@ -78,8 +80,6 @@ std::unique_ptr<Zoltan_Struct, ZoltanDeleter> configure(Points<Dim>& points, con
     set(z.get(), "NUM_GLOBAL_PARTS", std::to_string(s.subdomains));
     set(z.get(), "RETURN_LISTS", "PARTS");
     set(z.get(), "IMBALANCE_TOL", std::to_string(s.imbalanceTolerance));
-    // Kept, so that the owner of any point (an inlet's new particle, a ghost's rank) can be asked.
-    set(z.get(), "KEEP_CUTS", "1");
     for (const auto& [name, value] : s.method->zoltanParameters()) set(z.get(), name, value);
     Zoltan_Set_Num_Obj_Fn(z.get(), &count<Dim>, &points);
     Zoltan_Set_Obj_List_Fn(z.get(), &list<Dim>, &points);
@@ -96,9 +96,14 @@ std::vector<int> partitionPoints(const std::vector<Vector<Dim>>& x, const std::v
 {
     std::vector<int> part(x.size(), 0);
     if (settings.subdomains == 1 || x.empty()) return part;
+    if (x.size() > std::size_t(std::numeric_limits<ZOLTAN_ID_TYPE>::max()))
+        throw FatalError(settings.file.string(), 0, std::to_string(x.size()) + " particles are more than Zoltan's ids can count");
     ensureMpiInitialised("Zoltan");
-    float version = 0;
-    if (Zoltan_Initialize(0, nullptr, &version) != ZOLTAN_OK) throw FatalError("Zoltan could not be initialised");
+    static const bool initialised = [] {
+        float version = 0;
+        return Zoltan_Initialize(0, nullptr, &version) == ZOLTAN_OK;
+    }();
+    if (!initialised) throw FatalError("Zoltan could not be initialised");
     Points<Dim> points{x, w};
     auto z = configure(points, settings);
     int changes = 0, gidEntries = 0, lidEntries = 0, nImport = 0, nExport = 0;
@@ -107,13 +112,15 @@ std::vector<int> partitionPoints(const std::vector<Vector<Dim>>& x, const std::v
     const int rc = Zoltan_LB_Partition(z.get(), &changes, &gidEntries, &lidEntries, &nImport, &importGids, &importLids,
                                        &importProcs, &importParts, &nExport, &exportGids, &exportLids, &exportProcs,
                                        &exportParts);
-    if (rc != ZOLTAN_OK && rc != ZOLTAN_WARN)
-        throw FatalError(settings.file.string(), 0, "Zoltan's " + settings.methodName + " partition failed (code "
-                                                        + std::to_string(rc) + ")");
     // With RETURN_LISTS PARTS the export lists hold every point with its part.
-    for (int k = 0; k < nExport; ++k) part[exportLids[k]] = exportParts[k];
+    const bool ok = rc == ZOLTAN_OK || rc == ZOLTAN_WARN;
+    if (ok)
+        for (int k = 0; k < nExport; ++k) part[exportLids[k]] = exportParts[k];
     Zoltan_LB_Free_Part(&importGids, &importLids, &importProcs, &importParts);
     Zoltan_LB_Free_Part(&exportGids, &exportLids, &exportProcs, &exportParts);
+    if (!ok)
+        throw FatalError(settings.file.string(), 0, "Zoltan's " + settings.methodName + " partition failed (code "
+                                                        + std::to_string(rc) + ")");
     return part;
 }
 

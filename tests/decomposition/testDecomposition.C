@@ -4,6 +4,7 @@
 
 #include "CaseDecomposition.H"
 #include "ZoltanPartition.H"
+#include "fileOps/fileOps.H"
 #include "solver/ContactHistoryFile.H"
 #include "testHelpers.H"
 
@@ -157,7 +158,13 @@ CaseTime writeCaseTime(const std::string& name)
     const ParticleSet<2> water = makeSet("water", ParticleKind::fluid, 900, rng, 2.0);
     const ParticleSet<2> walls = makeSet("walls", ParticleKind::wall, 300, rng, 2.0);
     const ParticleSet<2> grains = makeSet("grains", ParticleKind::grain, 400, rng, 0.5);  // only at the left
-    for (label a = 0; a < 400; a += 3) c.history.grainPairs.push_back({a, (a * 17 + 5) % 400}), c.history.grainPairSprings.emplace_back(1e-6 * double(a), 2e-7);
+    for (label a = 0; a < 400; a += 3)
+    {
+        const label b = (a * 17 + 5) % 400;
+        if (a == b) continue;
+        c.history.grainPairs.push_back({std::min(a, b), std::max(a, b)});
+        c.history.grainPairSprings.emplace_back(1e-6 * double(a), 2e-7);
+    }
     for (label a = 1; a < 400; a += 11) c.history.wallContacts.push_back({a, 0, a % 5}), c.history.wallContactSprings.emplace_back(3e-7, -1e-6 * double(a));
     writeTimeDirectory(c.dir / "0.5", [&](const fs::path& tmp) {
         for (const ParticleSet<2>* s : {&water, &walls, &grains}) writeParticleSet(*s, tmp / s->name(), "0.5/" + s->name(), StreamFormat::ascii);
@@ -241,6 +248,13 @@ TEST(Decomposition, damagedInputIsRefusedBeforeAnythingIsWritten)
     const std::string unknownFile = test::errorOf([&] { decomposeTime<2>(c.dir, "0.5", s); });
     EXPECT_NE(unknownFile.find("notes.txt"), std::string::npos) << unknownFile;
     fs::remove(c.dir / "0.5" / "water" / "notes.txt");
+    const fs::path history = c.dir / "0.5" / "grains" / "contactHistory";
+    const std::string whole = readTextFile(history);
+    std::ofstream(history) << whole.substr(0, whole.size() / 2);
+    const std::string truncated = test::errorOf([&] { decomposeTime<2>(c.dir, "0.5", s); });
+    EXPECT_NE(truncated.find("contactHistory"), std::string::npos) << truncated;
+    std::ofstream(history) << whole;
+    EXPECT_EQ(processorCount(c.dir), 0) << "a refused decomposition wrote subdomains";
     writeSubdomains(c.dir, decomposeTime<2>(c.dir, "0.5", s), s, StreamFormat::ascii);
 
     fs::remove_all(processorDirectory(c.dir, 1) / "0.5" / "grains");

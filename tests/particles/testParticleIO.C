@@ -140,6 +140,7 @@ TEST(ParticleIO, timeDirectoriesAreWrittenAtomically)
                  FatalError);
     EXPECT_TRUE(fs::exists(dir / "0.1" / "water" / "setProperties"));
     EXPECT_EQ(readParticleSet<2>(dir / "0.1" / "water", "water").size(), 100u);
+    EXPECT_FALSE(fs::exists(dir / "0.1.tmp")) << "a write that failed with an error left its half";
     for (const auto& item : fs::recursive_directory_iterator(dir / "0.1"))
         EXPECT_EQ(item.path().extension(), item.path().extension() == ".tmp" ? ".never" : item.path().extension());
     fs::remove_all(dir);

@@ -3,9 +3,9 @@
 # contact histories): OpenFOAM's foamDictionary reads the decomposeParDict; every grain lands in
 # exactly one subdomain; a decomposed case is not decomposed again without -force; the merged
 # time is the written one (by id), and a run continued from it follows the run continued from
-# the original to round-off (1e-10 m after 10 ms), where losing the contact history moves the
-# grains by 1e-5 m (the control that shows the comparison can fail); bad input is refused with
-# the case untouched.
+# the original to round-off (1e-10 m after 10 ms; 1.2e-13 measured), where losing the contact
+# history moves the grains by 6e-5 m (the control that shows the comparison can fail); bad
+# input is refused with the case untouched.
 set -u
 python=$1 tutorial=$2
 declare -A program=([createParticles]=$3 [isphDem]=$4 [decomposePar]=$5 [reconstructPar]=$6 [sphdemDictionary]=$7)
@@ -49,19 +49,8 @@ grep -q -- "-force" "$work/log.again" || fail "the refusal does not name -force:
 
 mv "$case/0.02" "$work/original"
 run reconstructPar -case "$case" -latestTime
-"$python" - "$work/original" "$case/0.02" <<'PY' || fail "the reconstructed 0.02 is not the written one"
-import sys, os
-def body(f):
-    t = open(f).read()
-    return t[t.index('(', t.index('* //')):t.rindex(')') + 1]
-a, b = (os.path.join(d, 'grains') for d in sys.argv[1:])
-ids = [int(x) for x in body(os.path.join(a, 'id')).strip('()').split()]
-order = sorted(range(len(ids)), key=lambda i: ids[i])
-for f in ('position', 'U', 'omega', 'd', 'mass', 'force', 'torque', 'verletOrigin'):
-    la = [l for l in body(os.path.join(a, f))[1:-1].split('\n') if l.strip()]
-    lb = [l for l in body(os.path.join(b, f))[1:-1].split('\n') if l.strip()]
-    if len(la) != len(ids) or [la[i] for i in order] != lb: sys.exit(f + ' differs')
-PY
+compare() { "$python" "$(dirname "$0")/compareGrainTimes.py" "$@"; }
+compare same "$work/original/grains" "$case/0.02/grains" || fail "the reconstructed 0.02 is not the written one"
 run reconstructPar -case "$case" -newTimes
 grep -q "Reconstructing time = 0.02" "$work/log.reconstructPar" && fail "-newTimes reconstructed 0.02 again"
 
@@ -78,29 +67,24 @@ continueFrom() {
 continueFrom fromOriginal "$work/original"
 continueFrom fromMerged "$case/0.02"
 continueFrom withoutHistory "$case/0.02" drop
-largest() {
-    "$python" - "$work/fromOriginal/0.03/grains" "$work/$1/0.03/grains" <<'PY'
-import sys, re
-def read(d):
-    def body(f):
-        t = open(f).read()
-        return t[t.index('\n(', t.index('* //')) + 2:t.rindex(')')]
-    ids = [int(x) for x in body(d + '/id').split()]
-    return dict(zip(ids, ([float(v) for v in p.split()] for p in re.findall(r'\(([^()]*)\)', body(d + '/position')))))
-a, b = read(sys.argv[1]), read(sys.argv[2])
-print(max(abs(x - y) for i in a for x, y in zip(a[i], b[i])) if a.keys() == b.keys() else 1)
-PY
-}
+largest() { compare largest "$work/fromOriginal/0.03/grains" "$work/$1/0.03/grains"; }
 merged=$(largest fromMerged) dropped=$(largest withoutHistory)
 echo "continued 10 ms: from the merged time $merged m, without its contact history $dropped m"
 "$python" -c "import sys; sys.exit(not ($merged < 1e-10 and $dropped > 1e-8))" \
     || fail "from the merged time the grains moved $merged m from the original's run (bound 1e-10), without history $dropped m (should exceed 1e-8)"
 
-# Bad input: an unknown method lists the valid ones; a missing subdomain time is named; nothing written.
+# Bad input: an unknown method lists the valid ones; a damaged contact history stops -force with
+# the old subdomains kept; a missing subdomain time is named; nothing written.
 sed -i 's/method .*/method scotch;/' "$case/system/decomposeParDict"
 "${program[decomposePar]}" -case "$case" -force > "$work/log.bad" 2>&1 && fail "method scotch accepted"
 grep -q "(hsfc rcb rib)" "$work/log.bad" || fail "the unknown method's error does not list the valid ones: $(cat "$work/log.bad")"
 [ -d "$case/processor2/0.02" ] || fail "a refused decomposePar -force removed the old subdomains"
+sed -i 's/method .*/method hsfc;/' "$case/system/decomposeParDict"
+history=$case/0.02/grains/contactHistory
+head -c "$(($(wc -c < "$history") / 2))" "$history" > "$work/half" && mv "$work/half" "$history"
+"${program[decomposePar]}" -case "$case" -force -latestTime > "$work/log.bad" 2>&1 && fail "a truncated contactHistory was decomposed"
+grep -q "contactHistory" "$work/log.bad" || fail "the error does not name the contactHistory: $(cat "$work/log.bad")"
+[ -f "$case/processor2/0.02/grains/contactHistory" ] || fail "a refused decomposePar -force removed the old subdomains"
 rm -r "$case/processor2/0.02" "$case/0.02"
 "${program[reconstructPar]}" -case "$case" > "$work/log.bad" 2>&1 && fail "reconstructPar merged without processor2's time"
 grep -q "processor2/0.02" "$work/log.bad" || fail "the error does not name processor2/0.02: $(cat "$work/log.bad")"

@@ -18,6 +18,6 @@ for program in "$@"; do
     [ "$out" = "$name: sphdem $release" ] || { echo "$name -version printed '$out', expected '$name: sphdem $release'"; status=1; }
     "$program" -noSuchOption > /dev/null 2>&1 && { echo "$name accepted -noSuchOption"; status=1; }
 done
-[ "$count" -ge 9 ] || { echo "only $count programs given"; status=1; }
+[ "$count" -ge 11 ] || { echo "only $count programs given"; status=1; }
 [ "$status" = 0 ] && echo "$count programs: -help, -version and an unknown option as expected"
 exit $status

@@ -453,7 +453,7 @@ void CoupledSolver<Dim>::writeAndExecute()
     if (time_.writeTime())
     {
         PhaseTimers::Scope s(timers_, tOutput_);
-        const StreamFormat format = time_.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
+        const StreamFormat format = streamFormat(time_.writeFormat());
         // A run continued from a scheduled write meets that write in the uninterrupted run too,
         // where the pressure solver forgets what it kept (GAMG's hierarchy is built anew); a stop
         // between them writes what it kept instead.

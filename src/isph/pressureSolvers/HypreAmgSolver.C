@@ -24,7 +24,11 @@ void ensureMpi()
     if (hypreInitialised) return;
     hypreInitialised = true;
     HYPRE_Init();
-    std::atexit([] { HYPRE_Finalize(); });
+    std::atexit([] {
+        int finalised = 0;  // by a main that called MPI_Finalize itself (a run under mpirun)
+        MPI_Finalized(&finalised);
+        if (!finalised) HYPRE_Finalize();
+    });
 }
 
 // Does nothing: lets PCG run with the hierarchy of an earlier matrix.

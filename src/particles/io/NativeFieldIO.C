@@ -297,7 +297,15 @@ void writeTimeDirectory(const fs::path& timeDir, const std::function<void(const 
     const fs::path temporary = timeDir.string() + ".tmp";
     fs::remove_all(temporary);
     fs::create_directories(temporary);
-    fill(temporary);
+    try
+    {
+        fill(temporary);
+    }
+    catch (...)
+    {
+        fs::remove_all(temporary);  // an error, not a kill: leave nothing half-written behind
+        throw;
+    }
     replaceDirectory(temporary, timeDir);
 }
 

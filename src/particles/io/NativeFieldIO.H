@@ -6,6 +6,7 @@
 // while writing never leaves a half-written time.
 
 #include "particleSet/ParticleSet.H"
+#include "time/Time.H"
 
 #include <filesystem>
 #include <functional>
@@ -16,6 +17,12 @@ namespace sphdem
 {
 
 enum class StreamFormat { ascii, binary };
+
+// The format controlDict's writeFormat asks for.
+inline StreamFormat streamFormat(Time::WriteFormat format)
+{
+    return format == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
+}
 
 // One field file. `location` is the header's location entry ("0.1/water").
 template<int Dim>

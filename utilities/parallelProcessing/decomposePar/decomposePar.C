@@ -3,7 +3,7 @@
 // cut by the same subdomains, balanced by the sets' weights), their contact histories and
 // uniform/. By default the start time of controlDict; -time and -latestTime choose others. A case
 // already decomposed is refused unless -force, which removes the old processor directories once
-// the new decomposition has been computed.
+// every selected time has been read and cut.
 
 #include "CaseDecomposition.H"
 #include "error/FatalError.H"
@@ -49,29 +49,28 @@ std::vector<std::pair<double, std::string>> selectedTimes(const ArgList& args, c
     return {{time.value(), time.timeName()}};
 }
 
+// Every selected time is read and cut before anything is removed or written: a damaged time or
+// contact history stops decomposePar with the old subdomains as they were.
 template<int Dim>
-void decompose(const ArgList& args, const DecompositionSettings& settings, const Time& time, PhaseTimers& timers)
+void decompose(const ArgList& args, const DecompositionSettings& settings, const Time& time,
+               const std::vector<std::pair<double, std::string>>& times, PhaseTimers& timers)
 {
     const fs::path caseDir = args.caseDir();
-    const StreamFormat format = time.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
-    const int existing = processorCount(caseDir);
-    bool removed = existing == 0;
-    for (const auto& [value, name] : selectedTimes(args, time))
+    std::vector<DecomposedTime<Dim>> cuts;
     {
-        std::cout << "\nDecomposing time = " << name << '\n';
-        DecomposedTime<Dim> cut;
-        {
-            PhaseTimers::Scope s(timers, timers.phase("decomposition"));
-            cut = decomposeTime<Dim>(caseDir, name, settings);
-        }
-        PhaseTimers::Scope s(timers, timers.phase("output"));
-        if (!removed)
-        {
-            std::cout << "Removing " << existing << " existing processor directories (-force)\n";
-            for (int p = 0; p < existing; ++p) fs::remove_all(processorDirectory(caseDir, p));
-            removed = true;
-        }
-        report(writeSubdomains(caseDir, cut, settings, format));
+        PhaseTimers::Scope s(timers, timers.phase("decomposition"));
+        for (const auto& [value, name] : times) cuts.push_back(decomposeTime<Dim>(caseDir, name, settings));
+    }
+    PhaseTimers::Scope s(timers, timers.phase("output"));
+    if (const int existing = processorCount(caseDir); existing > 0)
+    {
+        std::cout << "Removing " << existing << " existing processor directories (-force)\n";
+        for (int p = 0; p < existing; ++p) fs::remove_all(processorDirectory(caseDir, p));
+    }
+    for (const auto& cut : cuts)
+    {
+        std::cout << "\nDecomposing time = " << cut.timeName << '\n';
+        report(writeSubdomains(caseDir, cut, settings, streamFormat(time.writeFormat())));
     }
 }
 
@@ -102,8 +101,8 @@ int main(int argc, char** argv)
                   << " (" << settings.methodName << ")\n";
         PhaseTimers timers;
         const auto times = selectedTimes(args, time);
-        if (timeDirectoryDimension(args.caseDir() / times.front().second) == 2) decompose<2>(args, settings, time, timers);
-        else decompose<3>(args, settings, time, timers);
+        if (timeDirectoryDimension(args.caseDir() / times.front().second) == 2) decompose<2>(args, settings, time, times, timers);
+        else decompose<3>(args, settings, time, times, timers);
         timers.report(std::cout, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         std::cout << "\nEnd\n";
         return 0;

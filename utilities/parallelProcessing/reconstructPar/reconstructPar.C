@@ -46,7 +46,7 @@ int main(int argc, char** argv)
         if (processors == 0)
             throw FatalError(caseDir.string(), 0, "has no processor directories: the case is not decomposed (decomposePar)");
         const Time time(caseDir);
-        const StreamFormat format = time.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
+        const StreamFormat format = streamFormat(time.writeFormat());
         std::cout << "Merging " << processors << " subdomains\n";
         PhaseTimers timers;
         for (const auto& [value, name] : timeSelector::select(args, processorDirectory(caseDir, 0)))

@@ -50,7 +50,7 @@ void run(const ArgList& args, const Dictionary& dict, PhaseTimers& timers)
         sets.push_back(&set);
     }
     PhaseTimers::Scope s(timers, timers.phase("output"));
-    const StreamFormat format = time.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
+    const StreamFormat format = streamFormat(time.writeFormat());
     const fs::path written = ParticleOutput<Dim>(caseDir, startTime).write(time.timeName(startTime), startTime, 0, format, sets);
     std::cout << "\nWrote " << written.string() << " and VTK/*.pvd\n";
 }

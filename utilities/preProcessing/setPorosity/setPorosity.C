@@ -125,7 +125,7 @@ void run(const ArgList& args, const Dictionary& dict, const Time& time, PhaseTim
 
     // Write: the field, then the water set replaced as a whole (assembled beside it, renamed).
     PhaseTimers::Scope output(timers, timers.phase("output"));
-    const StreamFormat format = time.writeFormat() == Time::WriteFormat::binary ? StreamFormat::binary : StreamFormat::ascii;
+    const StreamFormat format = streamFormat(time.writeFormat());
     field.write(caseDir / "constant" / "porosityField");
     const fs::path setDir = time.timePath() / water.name(), tmp = setDir.string() + ".tmp";
     fs::remove_all(tmp);
