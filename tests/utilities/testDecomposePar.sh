@@ -1,7 +1,7 @@
 #!/bin/bash
 # decomposePar and reconstructPar end to end on a short granular collapse (2100 grains, their
 # contact histories): OpenFOAM's foamDictionary reads the decomposeParDict; every grain lands in
-# exactly one subdomain; a decomposed case is not decomposed again without -force; the merged
+# exactly one subdomain, and -particleDist shows which in a file ParaView's reader opens; a decomposed case is not decomposed again without -force; the merged
 # time is the written one (by id), and a run continued from it follows the run continued from
 # the original to round-off (1e-10 m after 10 ms; 1.2e-13 measured), where losing the contact
 # history moves the grains by 6e-5 m (the control that shows the comparison can fail); bad
@@ -30,8 +30,18 @@ if command -v foamDictionary > /dev/null; then
 fi
 run createParticles -case "$case"
 run isphDem -case "$case"
-run decomposePar -case "$case" -latestTime
+run decomposePar -case "$case" -latestTime -particleDist
 size() { "${program[sphdemDictionary]}" "$1/setProperties" -entry size -value; }
+# The distribution for ParaView, read with VTK's reader: every grain with its subdomain, all three used.
+"$python" - "$case/VTK/decomposition/grains_0.02.vtp" "$(size "$case/0.02/grains")" <<'PY' || fail "VTK/decomposition/grains_0.02.vtp is not the distribution"
+import sys, vtk
+from vtk.util.numpy_support import vtk_to_numpy
+r = vtk.vtkXMLPolyDataReader()
+r.SetFileName(sys.argv[1])
+r.Update()
+p = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("processor"))
+sys.exit(not (len(p) == int(sys.argv[2]) and sorted(set(p.tolist())) == [0, 1, 2]))
+PY
 total=0
 for p in 0 1 2; do
     [ -f "$case/processor$p/0.02/grains/contactHistory" ] || fail "processor$p has no contact history"

@@ -3,11 +3,14 @@
 // cut by the same subdomains, balanced by the sets' weights), their contact histories and
 // uniform/. By default the start time of controlDict; -time and -latestTime choose others. A case
 // already decomposed is refused unless -force, which removes the old processor directories once
-// every selected time has been read and cut.
+// every selected time has been read and cut. -particleDist also writes the particles with the
+// subdomain of each (VTK/decomposition/<set>_<time>.vtp, field `processor`) to look at in
+// ParaView, as OpenFOAM's -cellDist does for cells.
 
 #include "CaseDecomposition.H"
 #include "error/FatalError.H"
 #include "global/ArgList.H"
+#include "io/VTKWriter.H"
 #include "profiling/PhaseTimers.H"
 #include "time/Time.H"
 #include "time/TimeSelector.H"
@@ -51,6 +54,21 @@ std::vector<std::pair<double, std::string>> selectedTimes(const ArgList& args, c
 
 // Every selected time is read and cut before anything is removed or written: a damaged time or
 // contact history stops decomposePar with the old subdomains as they were.
+// Each set of a cut time with its particles' subdomains, for ParaView.
+template<int Dim>
+void writeParticleDistribution(const fs::path& caseDir, const DecomposedTime<Dim>& cut)
+{
+    for (std::size_t s = 0; s < cut.sets.size(); ++s)
+    {
+        ParticleSet<Dim> set(cut.sets[s]);
+        auto& processor = set.template addField<label>("processor");
+        std::copy(cut.subdomain[s].begin(), cut.subdomain[s].end(), processor.begin());
+        const fs::path file = caseDir / "VTK" / "decomposition" / (set.name() + "_" + cut.timeName + ".vtp");
+        writeVTP(set, file, {"id", "processor"});
+        std::cout << "Wrote " << file.string() << '\n';
+    }
+}
+
 template<int Dim>
 void decompose(const ArgList& args, const DecompositionSettings& settings, const Time& time,
                const std::vector<std::pair<double, std::string>>& times, PhaseTimers& timers)
@@ -71,6 +89,7 @@ void decompose(const ArgList& args, const DecompositionSettings& settings, const
     {
         std::cout << "\nDecomposing time = " << cut.timeName << '\n';
         report(writeSubdomains(caseDir, cut, settings, streamFormat(time.writeFormat())));
+        if (args.found("particleDist")) writeParticleDistribution(caseDir, cut);
     }
 }
 
@@ -84,6 +103,7 @@ int main(int argc, char** argv)
         args.addDictOption("system/decomposeParDict");
         timeSelector::addOptions(args, "decompose");
         args.addBoolOption("force", "remove the processor directories of an earlier decomposition");
+        args.addBoolOption("particleDist", "also write each set with its particles' subdomains, VTK/decomposition/<set>_<time>.vtp");
         args.addNote("Without -time or -latestTime the start time of system/controlDict is decomposed.\n"
                      "Methods: rcb, rib, hsfc (Zoltan's geometric partitioners); see doc/parallel.md.\n"
                      "reconstructPar merges processor times back.");
