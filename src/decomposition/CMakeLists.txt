@@ -8,10 +8,11 @@ sphdem_library(decomposition
         methods/HsfcMethod.C
         DecompositionSettings.C
         ZoltanPartition.C
+        InteractionRange.C
+        GhostLayer.C
         CaseDecomposition.C
     DEPENDS
-        particles
-        dem
+        coupling
         ${ZOLTAN_LIBRARY}
         MPI::MPI_C
 )

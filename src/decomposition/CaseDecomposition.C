@@ -1,4 +1,5 @@
 #include "CaseDecomposition.H"
+#include "GhostLayer.H"
 #include "ZoltanPartition.H"
 #include "error/FatalError.H"
 
@@ -110,7 +111,9 @@ template<int Dim>
 DecomposedTime<Dim> decomposeTime(const fs::path& caseDir, const std::string& timeName, const DecompositionSettings& settings)
 {
     const fs::path source = caseDir / timeName;
-    DecomposedTime<Dim> time{timeName, readTimeDirectory<Dim>(source), {}, {}};
+    DecomposedTime<Dim> time;
+    time.timeName = timeName;
+    time.sets = readTimeDirectory<Dim>(source);
     std::vector<std::string> names;
     for (const auto& set : time.sets)
     {
@@ -124,6 +127,15 @@ DecomposedTime<Dim> decomposeTime(const fs::path& caseDir, const std::string& ti
     }
     settings.checkWeights(names, source.string());
     time.subdomain = assignSubdomains(time.sets, settings);
+    time.range = interactionRange(caseDir, time.sets);
+    std::vector<Vector<Dim>> x;
+    std::vector<int> subdomain;
+    for (std::size_t s = 0; s < time.sets.size(); ++s)
+    {
+        x.insert(x.end(), time.sets[s].position().begin(), time.sets[s].position().end());
+        subdomain.insert(subdomain.end(), time.subdomain[s].begin(), time.subdomain[s].end());
+    }
+    time.ghosts = ghostsPerSubdomain<Dim>(x, subdomain, settings.subdomains, time.range.widest());
     return time;
 }
 
@@ -140,6 +152,7 @@ std::vector<SubdomainSummary> writeSubdomains(const fs::path& caseDir, const Dec
                                   settings.weight(time.sets[s].name(), time.sets[s].kind()));
             copyUniform(source, tmp);
         });
+    for (int p = 0; p < settings.subdomains; ++p) summary[std::size_t(p)].ghosts = time.ghosts[std::size_t(p)];
     return summary;
 }
 

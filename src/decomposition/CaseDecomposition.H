@@ -10,6 +10,7 @@
 // rather than be lost.
 
 #include "DecompositionSettings.H"
+#include "InteractionRange.H"
 #include "io/NativeFieldIO.H"
 #include "solver/ContactHistoryFile.H"
 
@@ -32,6 +33,7 @@ struct SubdomainSummary
 {
     std::map<std::string, std::size_t> particles;  // by set
     double weight = 0;
+    std::size_t ghosts = 0;  // particles of other subdomains within the interaction range
 };
 
 // A time read, checked and cut, before anything is written.
@@ -42,6 +44,8 @@ struct DecomposedTime
     std::vector<ParticleSet<Dim>> sets;
     std::vector<std::vector<int>> subdomain;  // of each particle of each set
     std::vector<std::optional<ContactHistoryFile<Dim>>> history;  // of each set that has one
+    InteractionRange range;
+    std::vector<std::size_t> ghosts;  // of each subdomain, within range.widest()
 };
 
 // Reads <case>/<time> and cuts it; FatalError (naming the file) for what it cannot carry over.

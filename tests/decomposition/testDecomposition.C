@@ -3,6 +3,7 @@
 // written.
 
 #include "CaseDecomposition.H"
+#include "GhostLayer.H"
 #include "ZoltanPartition.H"
 #include "fileOps/fileOps.H"
 #include "solver/ContactHistoryFile.H"
@@ -99,6 +100,26 @@ TEST(Decomposition, rectilinearBlocksCutThroughTheWholeDomain)
     for (std::size_t k = 0; k < x.size(); ++k)
         parts[{part[std::size_t(int(x[k][0]))], part[std::size_t(64 * int(x[k][1]))]}].insert(part[k]);
     for (const auto& [key, p] : parts) EXPECT_EQ(p.size(), 1u);
+}
+
+// Two halves of a 60 x 40 lattice of unit spacing, cut at x = 29.5, with a range of 2.5: each
+// half needs the other's two nearest columns (distances 1 and 2; the third is at 3), 80
+// particles, counted once although each lies within range of several.
+TEST(Decomposition, ghostsAreTheParticlesWithinRangeOfAnotherSubdomain)
+{
+    const auto x = lattice(60, 40);
+    std::vector<int> part(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) part[i] = x[i][0] < 29.5 ? 0 : 1;
+    EXPECT_EQ(ghostsPerSubdomain<2>(x, part, 2, 2.5), (std::vector<std::size_t>{80, 80}));
+    EXPECT_EQ(ghostsPerSubdomain<2>(x, part, 2, 0.9), (std::vector<std::size_t>{0, 0})) << "closer than the spacing";
+    // A third subdomain, the upper right quarter (x >= 30, y >= 20): its ghosts are column 29 for
+    // y >= 18 and column 28 for y >= 19 of subdomain 0 (the corner's diagonals reach 2.24), and
+    // rows 18 and 19 of subdomain 1: 22 + 21 + 60.
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (x[i][0] >= 29.5 && x[i][1] >= 19.5) part[i] = 2;
+    const auto three = ghostsPerSubdomain<2>(x, part, 3, 2.5);
+    EXPECT_EQ(three[0], 80u);
+    EXPECT_EQ(three[2], 22u + 21u + 60u);
 }
 
 TEST(Decomposition, badDictionariesNameTheEntry)

@@ -32,6 +32,8 @@ run createParticles -case "$case"
 run isphDem -case "$case"
 run decomposePar -case "$case" -latestTime -particleDist
 size() { "${program[sphdemDictionary]}" "$1/setProperties" -entry size -value; }
+grep -q "^Ghosts = [1-9][0-9]* (.*), within .* m (grain contacts " "$work/log.decomposePar" \
+    || fail "decomposePar reports no ghosts within the grains' contact range: $(grep Ghosts "$work/log.decomposePar")"
 # The distribution for ParaView, read with VTK's reader: every grain with its subdomain, all three used.
 "$python" - "$case/VTK/decomposition/grains_0.02.vtp" "$(size "$case/0.02/grains")" <<'PY' || fail "VTK/decomposition/grains_0.02.vtp is not the distribution"
 import sys, vtk

@@ -26,22 +26,26 @@ namespace fs = std::filesystem;
 namespace
 {
 
-// OpenFOAM's summary: each subdomain's particles, then the largest weight against the mean.
-void report(const std::vector<SubdomainSummary>& summary)
+// OpenFOAM's summary: each subdomain's particles and ghosts (as its processor faces), then the
+// largest weight against the mean and the ghosts against the owned particles.
+void report(const std::vector<SubdomainSummary>& summary, const InteractionRange& range)
 {
     double total = 0, largest = 0;
+    std::size_t owned = 0, ghosts = 0;
     for (std::size_t p = 0; p < summary.size(); ++p)
     {
         std::cout << "\nProcessor " << p << "\n    Number of particles:";
-        for (const auto& [set, n] : summary[p].particles) std::cout << ' ' << set << ' ' << n;
-        std::cout << "\n    Weight: " << summary[p].weight << '\n';
+        for (const auto& [set, n] : summary[p].particles) std::cout << ' ' << set << ' ' << n, owned += n;
+        std::cout << "\n    Weight: " << summary[p].weight << "\n    Ghosts: " << summary[p].ghosts << '\n';
         total += summary[p].weight;
         largest = std::max(largest, summary[p].weight);
+        ghosts += summary[p].ghosts;
     }
     const double mean = total / double(summary.size());
     std::cout << "\nLargest subdomain weight = " << largest << " (" << std::fixed << std::setprecision(1)
-              << (mean > 0 ? 100 * (largest / mean - 1) : 0.0) << "% above the mean)" << std::defaultfloat
-              << std::setprecision(6) << '\n';
+              << (mean > 0 ? 100 * (largest / mean - 1) : 0.0) << "% above the mean)\nGhosts = " << ghosts << " ("
+              << (owned > 0 ? 100.0 * double(ghosts) / double(owned) : 0.0) << "% of the particles), within "
+              << std::defaultfloat << std::setprecision(6) << range.widest() << " m (" << range.describe() << ")\n";
 }
 
 std::vector<std::pair<double, std::string>> selectedTimes(const ArgList& args, const Time& time)
@@ -88,7 +92,7 @@ void decompose(const ArgList& args, const DecompositionSettings& settings, const
     for (const auto& cut : cuts)
     {
         std::cout << "\nDecomposing time = " << cut.timeName << '\n';
-        report(writeSubdomains(caseDir, cut, settings, streamFormat(time.writeFormat())));
+        report(writeSubdomains(caseDir, cut, settings, streamFormat(time.writeFormat())), cut.range);
         if (args.found("particleDist")) writeParticleDistribution(caseDir, cut);
     }
 }
