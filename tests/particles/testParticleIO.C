@@ -59,10 +59,10 @@ bool bitwiseEqual(const std::vector<T>& a, const std::vector<T>& b)
 }
 
 template<int Dim>
-void roundTrip(StreamFormat format)
+void roundTrip(StreamFormat format, std::size_t n = 1000)
 {
     const fs::path dir = scratchDirectory("roundTrip");
-    const ParticleSet<Dim> set = randomSet<Dim>(1000);
+    const ParticleSet<Dim> set = randomSet<Dim>(n);
     writeParticleSet(set, dir / "0.5" / "water", "0.5/water", format);
     const ParticleSet<Dim> back = readParticleSet<Dim>(dir / "0.5" / "water", "water");
     EXPECT_EQ(back.kind(), ParticleKind::fluid);
@@ -82,6 +82,12 @@ TEST(ParticleIO, asciiRoundTripIsBitExact2D) { roundTrip<2>(StreamFormat::ascii)
 TEST(ParticleIO, asciiRoundTripIsBitExact3D) { roundTrip<3>(StreamFormat::ascii); }
 TEST(ParticleIO, binaryRoundTripIsBitExact2D) { roundTrip<2>(StreamFormat::binary); }
 TEST(ParticleIO, binaryRoundTripIsBitExact3D) { roundTrip<3>(StreamFormat::binary); }
+// A subdomain may hold none of a set's particles (decomposePar writes the set anyway).
+TEST(ParticleIO, anEmptySetRoundTrips)
+{
+    roundTrip<2>(StreamFormat::binary, 0);
+    roundTrip<2>(StreamFormat::ascii, 0);
+}
 
 TEST(ParticleIO, asciiFieldsAreOpenFOAMFieldFiles)
 {

@@ -117,7 +117,7 @@ void readData(const std::string& text, std::size_t start, const std::string& fil
         if (p + bytes + 1 > body.size() || body[p + bytes] != ')')
             throw FatalError(file, 0, "binary data is truncated: expected " + std::to_string(n) + " values ("
                                           + std::to_string(bytes) + " bytes)");
-        std::memcpy(static_cast<void*>(out.data()), body.data() + p, bytes);
+        if (n > 0) std::memcpy(static_cast<void*>(out.data()), body.data() + p, bytes);  // an empty set's data() may be null
         return;
     }
     std::vector<Token> tokens;
