@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <regex>
 #include <set>
 #include <unordered_set>
 
@@ -42,18 +41,22 @@ void copyUniform(const fs::path& fromTime, const fs::path& toTime)
     if (fs::exists(fromTime / "uniform")) fs::copy(fromTime / "uniform", toTime / "uniform", fs::copy_options::recursive);
 }
 
+// The positions of every set, one after another.
+template<int Dim>
+std::vector<Vector<Dim>> allPositions(const std::vector<ParticleSet<Dim>>& sets)
+{
+    std::vector<Vector<Dim>> x;
+    for (const auto& set : sets) x.insert(x.end(), set.position().begin(), set.position().end());
+    return x;
+}
+
 // The subdomain of every particle of every set, all sets cut together.
 template<int Dim>
 std::vector<std::vector<int>> assignSubdomains(const std::vector<ParticleSet<Dim>>& sets, const DecompositionSettings& s)
 {
-    std::vector<Vector<Dim>> x;
     std::vector<double> w;
-    for (const auto& set : sets)
-    {
-        x.insert(x.end(), set.position().begin(), set.position().end());
-        w.insert(w.end(), set.size(), s.weight(set.name(), set.kind()));
-    }
-    const std::vector<int> all = partitionPoints<Dim>(x, w, s);
+    for (const auto& set : sets) w.insert(w.end(), set.size(), s.weight(set.name(), set.kind()));
+    const std::vector<int> all = partitionPoints<Dim>(allPositions(sets), w, s);
     std::vector<std::vector<int>> parts;
     auto next = all.begin();
     for (const auto& set : sets)
@@ -91,13 +94,14 @@ fs::path processorDirectory(const fs::path& caseDir, int processor)
 
 int processorCount(const fs::path& caseDir)
 {
-    static const std::regex pattern("processor([0-9]+)");
     std::set<int> found;
     for (const auto& item : fs::directory_iterator(caseDir))
     {
-        std::smatch m;
-        const std::string name = item.path().filename().string();
-        if (item.is_directory() && std::regex_match(name, m, pattern)) found.insert(std::stoi(m[1]));
+        const std::string name = item.path().filename().string(), prefix = "processor";
+        const std::string number = name.substr(std::min(name.size(), prefix.size()));
+        if (item.is_directory() && name.rfind(prefix, 0) == 0 && !number.empty() && number.size() < 9
+            && std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; }))
+            found.insert(std::stoi(number));
     }
     for (int p = 0; p < int(found.size()); ++p)
         if (!found.count(p))
@@ -127,15 +131,10 @@ DecomposedTime<Dim> decomposeTime(const fs::path& caseDir, const std::string& ti
     }
     settings.checkWeights(names, source.string());
     time.subdomain = assignSubdomains(time.sets, settings);
-    time.range = interactionRange(caseDir, time.sets);
-    std::vector<Vector<Dim>> x;
+    time.range = interactionRange(caseDir, timeName, time.sets);
     std::vector<int> subdomain;
-    for (std::size_t s = 0; s < time.sets.size(); ++s)
-    {
-        x.insert(x.end(), time.sets[s].position().begin(), time.sets[s].position().end());
-        subdomain.insert(subdomain.end(), time.subdomain[s].begin(), time.subdomain[s].end());
-    }
-    time.ghosts = ghostsPerSubdomain<Dim>(x, subdomain, settings.subdomains, time.range.widest());
+    for (const auto& part : time.subdomain) subdomain.insert(subdomain.end(), part.begin(), part.end());
+    time.ghosts = ghostsPerSubdomain<Dim>(allPositions(time.sets), subdomain, settings.subdomains, time.range.widest());
     return time;
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// How far the interactions of a case's particles reach: the width of the ghost layer a subdomain
-// needs from its neighbours (doc/parallel.md).
-//   water and walls: the kernel's support, its support ratio times the water's lattice spacing
-//                    (system/sphSchemes, the set's setProperties);
+// How far the pair interactions of a case's particles reach: the width of the ghost layer a
+// subdomain needs from its neighbours (doc/parallel.md). Global couplings (floating clusters, an
+// inlet's mean inflow, the depth behind the wave speed) are reductions, not ghosts.
+//   water and walls: the water's pair list, the search skin (1.1) times the kernel's support,
+//                    its support ratio times the water's lattice spacing (system/sphSchemes,
+//                    the set's setProperties, or m / rho0 where it records none);
 //   grains:          the DEM's pair reach, d_max (1 + neighbourSkin) (constant/demProperties);
 //   both:            the coupling length h_c, couplingLength times d_max (constant/couplingProperties).
 
@@ -17,17 +19,20 @@ namespace sphdem
 
 struct InteractionRange
 {
-    double kernelSupport = 0, grainContact = 0, coupling = 0;  // 0: the case has no such interaction
+    double waterPairs = 0, grainContact = 0, coupling = 0;  // 0: the case has no such interaction
+    // waterPairs: the water's search reach (support times search skin)
 
     double widest() const;
-    // "kernel support 0.026 m, grain contacts 0.00385 m, coupling 0.0105 m"
+    // "water pairs 0.026 m, grain contacts 0.00385 m, coupling 0.0105 m"
     std::string describe() const;
 };
 
+// FatalError naming the file for a grain set without diameters or a missing properties file.
 template<int Dim>
-InteractionRange interactionRange(const std::filesystem::path& caseDir, const std::vector<ParticleSet<Dim>>& sets);
+InteractionRange interactionRange(const std::filesystem::path& caseDir, const std::string& timeName,
+                                  const std::vector<ParticleSet<Dim>>& sets);
 
-extern template InteractionRange interactionRange<2>(const std::filesystem::path&, const std::vector<ParticleSet<2>>&);
-extern template InteractionRange interactionRange<3>(const std::filesystem::path&, const std::vector<ParticleSet<3>>&);
+extern template InteractionRange interactionRange<2>(const std::filesystem::path&, const std::string&, const std::vector<ParticleSet<2>>&);
+extern template InteractionRange interactionRange<3>(const std::filesystem::path&, const std::string&, const std::vector<ParticleSet<3>>&);
 
 }  // namespace sphdem

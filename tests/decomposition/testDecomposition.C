@@ -120,6 +120,7 @@ TEST(Decomposition, ghostsAreTheParticlesWithinRangeOfAnotherSubdomain)
     const auto three = ghostsPerSubdomain<2>(x, part, 3, 2.5);
     EXPECT_EQ(three[0], 80u);
     EXPECT_EQ(three[2], 22u + 21u + 60u);
+    EXPECT_EQ(three[1], 22u + 21u + 60u) << "the same corner seen from below";
 }
 
 TEST(Decomposition, badDictionariesNameTheEntry)
@@ -178,7 +179,16 @@ CaseTime writeCaseTime(const std::string& name)
     std::mt19937 rng(7);
     const ParticleSet<2> water = makeSet("water", ParticleKind::fluid, 900, rng, 2.0);
     const ParticleSet<2> walls = makeSet("walls", ParticleKind::wall, 300, rng, 2.0);
-    const ParticleSet<2> grains = makeSet("grains", ParticleKind::grain, 400, rng, 0.5);  // only at the left
+    ParticleSet<2> grains = makeSet("grains", ParticleKind::grain, 400, rng, 0.5);  // only at the left
+    grains.addField<scalar>("d", 0.003);
+    // What the interaction range is read from (InteractionRange.H).
+    fs::create_directories(c.dir / "system");
+    fs::create_directories(c.dir / "constant");
+    std::ofstream(c.dir / "system" / "sphSchemes") << "kernel quinticSpline; smoothingLengthRatio 1.2;\n";
+    std::ofstream(c.dir / "constant" / "demProperties")
+        << "contactModel { normal linear; tangential linear; }\nneighbourSkin 0.2;\n"
+           "grainGrain { stiffness 1e4; restitution 0.5; friction 0.3; }\n";
+    std::ofstream(c.dir / "constant" / "couplingProperties") << "dragModel DiFelice; couplingLength 3;\n";
     for (label a = 0; a < 400; a += 3)
     {
         const label b = (a * 17 + 5) % 400;
@@ -188,7 +198,7 @@ CaseTime writeCaseTime(const std::string& name)
     }
     for (label a = 1; a < 400; a += 11) c.history.wallContacts.push_back({a, 0, a % 5}), c.history.wallContactSprings.emplace_back(3e-7, -1e-6 * double(a));
     writeTimeDirectory(c.dir / "0.5", [&](const fs::path& tmp) {
-        for (const ParticleSet<2>* s : {&water, &walls, &grains}) writeParticleSet(*s, tmp / s->name(), "0.5/" + s->name(), StreamFormat::ascii);
+        for (const ParticleSet<2>* s : std::initializer_list<const ParticleSet<2>*>{&water, &walls, &grains}) writeParticleSet(*s, tmp / s->name(), "0.5/" + s->name(), StreamFormat::ascii);
         c.history.write(tmp / "grains" / "contactHistory");
         fs::create_directories(tmp / "uniform");
         std::ofstream(tmp / "uniform" / "time") << "value 0.5;\nindex 42;\n";
@@ -223,6 +233,11 @@ TEST(Decomposition, aDecomposedTimeReconstructsBitForBit)
     const CaseTime c = writeCaseTime("decompositionRoundTrip");
     const auto s = settingsFrom(c.dir, "numberOfSubdomains 3; method rcb;");
     const auto cut = decomposeTime<2>(c.dir, "0.5", s);
+    // The water's list: 1.1 x 3 h x 1.2 x 0.01 m; grains: 0.003 m (1 + 0.2); coupling 3 x 0.003 m.
+    EXPECT_NEAR(cut.range.waterPairs, 0.0396, 1e-12);
+    EXPECT_NEAR(cut.range.grainContact, 0.0036, 1e-12);
+    EXPECT_NEAR(cut.range.coupling, 0.009, 1e-12);
+    EXPECT_EQ(cut.range.widest(), cut.range.waterPairs);
     const auto summary = writeSubdomains(c.dir, cut, s, StreamFormat::binary);
     ASSERT_EQ(summary.size(), 3u);
     std::size_t grainsSeen = 0;

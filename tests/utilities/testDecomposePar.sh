@@ -1,11 +1,15 @@
 #!/bin/bash
 # decomposePar and reconstructPar end to end on a short granular collapse (2100 grains, their
-# contact histories): OpenFOAM's foamDictionary reads the decomposeParDict; every grain lands in
-# exactly one subdomain, and -particleDist shows which in a file ParaView's reader opens; a decomposed case is not decomposed again without -force; the merged
-# time is the written one (by id), and a run continued from it follows the run continued from
-# the original to round-off (1e-10 m after 10 ms; 1.2e-13 measured), where losing the contact
-# history moves the grains by 6e-5 m (the control that shows the comparison can fail); bad
-# input is refused with the case untouched.
+# contact histories):
+# - OpenFOAM's foamDictionary reads the decomposeParDict;
+# - every grain lands in exactly one subdomain, and -particleDist shows which in a file that
+#   ParaView's reader opens; the ghosts are counted within the grains' reach d_max (1 + 0.1);
+# - a decomposed case is not decomposed again without -force;
+# - the merged time is the written one (by id), and a run continued from it follows the run
+#   continued from the original to round-off (1e-10 m after 10 ms; 1.2e-13 measured), where
+#   losing the contact history moves the grains by 6e-5 m (the control that shows the comparison
+#   can fail);
+# - bad input is refused with the case untouched.
 set -u
 python=$1 tutorial=$2
 declare -A program=([createParticles]=$3 [isphDem]=$4 [decomposePar]=$5 [reconstructPar]=$6 [sphdemDictionary]=$7)
@@ -32,7 +36,7 @@ run createParticles -case "$case"
 run isphDem -case "$case"
 run decomposePar -case "$case" -latestTime -particleDist
 size() { "${program[sphdemDictionary]}" "$1/setProperties" -entry size -value; }
-grep -q "^Ghosts = [1-9][0-9]* (.*), within .* m (grain contacts " "$work/log.decomposePar" \
+grep -q "^Ghosts = [1-9][0-9]* (.*), within 0.0038[45][0-9]* m (grain contacts " "$work/log.decomposePar" \
     || fail "decomposePar reports no ghosts within the grains' contact range: $(grep Ghosts "$work/log.decomposePar")"
 # The distribution for ParaView, read with VTK's reader: every grain with its subdomain, all three used.
 "$python" - "$case/VTK/decomposition/grains_0.02.vtp" "$(size "$case/0.02/grains")" <<'PY' || fail "VTK/decomposition/grains_0.02.vtp is not the distribution"

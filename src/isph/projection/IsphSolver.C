@@ -78,21 +78,10 @@ IsphSolver<Dim>::IsphSolver(ParticleSet<Dim>& fluid, const ParticleSet<Dim>* wal
     fluid.template addField<scalar>("rho", settings.rho0);
     fluid.template addField<scalar>("freeSurface");
     fluid.template addField<scalar>("pressureNoise");
-    // The lattice volume V0 (it sets dx and h): the set's spacing if it knows it (createParticles
-    // records it); otherwise each particle stands for V = m / (eps rho0), V0 where it was made
-    // (setPorosity gives the water made inside a porous zone the mass eps rho0 V0), and V0 is the
-    // median, recorded with the set so that its restarts keep it.
-    if (fluid.spacing() > 0) volume0_ = std::pow(fluid.spacing(), Dim);
-    else
-    {
-        const auto& mass = fluid.template field<scalar>("mass");
-        const std::vector<scalar>* eps = fluid.hasField("porosity") ? &fluid.template field<scalar>("porosity") : nullptr;
-        std::vector<double> volumes(fluid.size());
-        for (std::size_t i = 0; i < fluid.size(); ++i) volumes[i] = particleVolume(mass[i], eps ? (*eps)[i] : 1.0, settings.rho0);
-        std::nth_element(volumes.begin(), volumes.begin() + long(volumes.size() / 2), volumes.end());
-        volume0_ = volumes[volumes.size() / 2];
-    }
-    dx_ = fluid.spacing() > 0 ? fluid.spacing() : std::pow(volume0_, 1.0 / Dim);
+    // The lattice volume V0 and spacing (they set h), recorded with the set so that its restarts
+    // keep them.
+    volume0_ = latticeVolume(fluid, settings.rho0);
+    dx_ = latticeSpacing(fluid, settings.rho0);
     fluid.setSpacing(dx_);
     walls_ = WallBoundary<Dim>(walls, settings.wall, dx_);  // checks the wall set's fields
     h_ = settings.kernel.smoothingLengthRatio * dx_;

@@ -56,8 +56,6 @@ std::vector<std::pair<double, std::string>> selectedTimes(const ArgList& args, c
     return {{time.value(), time.timeName()}};
 }
 
-// Every selected time is read and cut before anything is removed or written: a damaged time or
-// contact history stops decomposePar with the old subdomains as they were.
 // Each set of a cut time with its particles' subdomains, for ParaView.
 template<int Dim>
 void writeParticleDistribution(const fs::path& caseDir, const DecomposedTime<Dim>& cut)
@@ -73,6 +71,8 @@ void writeParticleDistribution(const fs::path& caseDir, const DecomposedTime<Dim
     }
 }
 
+// Every selected time is read and cut before anything is removed or written: a damaged time or
+// contact history stops decomposePar with the old subdomains as they were.
 template<int Dim>
 void decompose(const ArgList& args, const DecompositionSettings& settings, const Time& time,
                const std::vector<std::pair<double, std::string>>& times, PhaseTimers& timers)
