@@ -55,7 +55,8 @@ ParticleSet<Dim> randomSet(std::size_t n)
 template<class T>
 bool bitwiseEqual(const std::vector<T>& a, const std::vector<T>& b)
 {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+    // memcmp must not see an empty vector's data(), which may be null.
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 template<int Dim>
