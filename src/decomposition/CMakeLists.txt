@@ -1,5 +1,6 @@
 # Domain decomposition (decomposePar, reconstructPar): Zoltan's geometric partitioners cut every
-# particle set of a case by the same subdomains.
+# particle set of a case by the same subdomains; a run across processes (isphDem -parallel) moves
+# its grains and ghosts between them.
 sphdem_library(decomposition
     SOURCES
         methods/DecompositionMethod.C
@@ -8,6 +9,9 @@ sphdem_library(decomposition
         methods/HsfcMethod.C
         DecompositionSettings.C
         ZoltanPartition.C
+        ZoltanExchange.C
+        DistributedGrains.C
+        ParallelRun.C
         InteractionRange.C
         GhostLayer.C
         CaseDecomposition.C

@@ -19,9 +19,11 @@ struct Points
 {
     const std::vector<Vector<Dim>>& x;
     const std::vector<double>& w;
+    std::size_t firstId = 0;  // across processes: the points of the lower ranks before
 };
 
-// Zoltan's query functions: the objects are the points, their global id is their index.
+// Zoltan's query functions: the objects are the points, their global id is their index (after
+// the lower ranks' points).
 template<int Dim>
 int count(void* data, int* ierr)
 {
@@ -35,7 +37,8 @@ void list(void* data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int weig
     const auto& p = *static_cast<Points<Dim>*>(data);
     for (std::size_t i = 0; i < p.x.size(); ++i)
     {
-        gids[i] = lids[i] = ZOLTAN_ID_TYPE(i);
+        gids[i] = ZOLTAN_ID_TYPE(p.firstId + i);
+        lids[i] = ZOLTAN_ID_TYPE(i);
         if (weightDim > 0) weights[i] = float(p.w[i]);
     }
     *ierr = ZOLTAN_OK;
@@ -57,11 +60,6 @@ void coordinates(void* data, int, int, int n, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids,
     *ierr = ZOLTAN_OK;
 }
 
-struct ZoltanDeleter
-{
-    void operator()(Zoltan_Struct* z) const { Zoltan_Destroy(&z); }
-};
-
 void set(Zoltan_Struct* z, const std::string& name, const std::string& value)
 {
     if (Zoltan_Set_Param(z, name.c_str(), value.c_str()) != ZOLTAN_OK)
@@ -69,9 +67,9 @@ void set(Zoltan_Struct* z, const std::string& name, const std::string& value)
 }
 
 template<int Dim>
-std::unique_ptr<Zoltan_Struct, ZoltanDeleter> configure(Points<Dim>& points, const DecompositionSettings& s)
+std::unique_ptr<Zoltan_Struct, ZoltanDeleter> configure(Points<Dim>& points, const DecompositionSettings& s, MPI_Comm comm)
 {
-    std::unique_ptr<Zoltan_Struct, ZoltanDeleter> z(Zoltan_Create(MPI_COMM_SELF));
+    std::unique_ptr<Zoltan_Struct, ZoltanDeleter> z(Zoltan_Create(comm));
     if (!z) throw FatalError("Zoltan could not create a partitioner");
     set(z.get(), "DEBUG_LEVEL", "0");
     set(z.get(), "NUM_GID_ENTRIES", "1");
@@ -88,7 +86,81 @@ std::unique_ptr<Zoltan_Struct, ZoltanDeleter> configure(Points<Dim>& points, con
     return z;
 }
 
+void initialiseZoltan()
+{
+    ensureMpiInitialised("Zoltan");
+    static const bool initialised = [] {
+        float version = 0;
+        return Zoltan_Initialize(0, nullptr, &version) == ZOLTAN_OK;
+    }();
+    if (!initialised) throw FatalError("Zoltan could not be initialised");
+}
+
+// Zoltan's partition of the points it was configured with; with `parts`, the part of each (the
+// export lists of RETURN_LISTS PARTS hold every point).
+void runPartition(Zoltan_Struct* z, std::vector<int>* parts, const DecompositionSettings& settings, const std::string& where)
+{
+    int changes = 0, gidEntries = 0, lidEntries = 0, nImport = 0, nExport = 0;
+    ZOLTAN_ID_PTR importGids = nullptr, importLids = nullptr, exportGids = nullptr, exportLids = nullptr;
+    int *importProcs = nullptr, *importParts = nullptr, *exportProcs = nullptr, *exportParts = nullptr;
+    const int rc = Zoltan_LB_Partition(z, &changes, &gidEntries, &lidEntries, &nImport, &importGids, &importLids, &importProcs,
+                                       &importParts, &nExport, &exportGids, &exportLids, &exportProcs, &exportParts);
+    const bool ok = rc == ZOLTAN_OK || rc == ZOLTAN_WARN;
+    if (ok && parts)
+        for (int k = 0; k < nExport; ++k) (*parts)[exportLids[k]] = exportParts[k];
+    Zoltan_LB_Free_Part(&importGids, &importLids, &importProcs, &importParts);
+    Zoltan_LB_Free_Part(&exportGids, &exportLids, &exportProcs, &exportParts);
+    if (!ok)
+        throw FatalError(settings.file.string(), 0, "Zoltan's " + settings.methodName + " partition" + where + " failed (code "
+                                                        + std::to_string(rc) + ")");
+}
+
 }  // namespace
+
+void ZoltanDeleter::operator()(Zoltan_Struct* z) const
+{
+    Zoltan_Destroy(&z);
+}
+
+template<int Dim>
+void ZoltanRegions<Dim>::partition(const std::vector<Vector<Dim>>& x, const std::vector<double>& w)
+{
+    initialiseZoltan();
+    unsigned long count = x.size(), before = 0;
+    MPI_Exscan(&count, &before, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    Points<Dim> points{x, w, rank == 0 ? 0 : before};
+    zoltan_ = configure(points, settings_, MPI_COMM_WORLD);
+    set(zoltan_.get(), "KEEP_CUTS", "1");  // the cuts answer owner() and owners() afterwards
+    set(zoltan_.get(), "RETURN_LISTS", "NONE");
+    runPartition(zoltan_.get(), nullptr, settings_, " across the processes");
+}
+
+template<int Dim>
+int ZoltanRegions<Dim>::owner(const Vector<Dim>& x) const
+{
+    double c[3] = {0, 0, 0};
+    for (int d = 0; d < Dim; ++d) c[d] = x[d];
+    int proc = 0;
+    if (Zoltan_LB_Point_Assign(zoltan_.get(), c, &proc) != ZOLTAN_OK) throw FatalError("Zoltan could not place a point in a subdomain");
+    return proc;
+}
+
+template<int Dim>
+void ZoltanRegions<Dim>::owners(const Vector<Dim>& lower, const Vector<Dim>& upper, std::vector<int>& procs) const
+{
+    procs.resize(std::size_t(settings_.subdomains));
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (int d = 0; d < Dim; ++d) lo[d] = lower[d], hi[d] = upper[d];
+    int n = 0;
+    if (Zoltan_LB_Box_Assign(zoltan_.get(), lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], procs.data(), &n) != ZOLTAN_OK)
+        throw FatalError("Zoltan could not find the subdomains a box meets");
+    procs.resize(std::size_t(n));
+}
+
+template class ZoltanRegions<2>;
+template class ZoltanRegions<3>;
 
 template<int Dim>
 std::vector<int> partitionPoints(const std::vector<Vector<Dim>>& x, const std::vector<double>& w,
@@ -98,29 +170,10 @@ std::vector<int> partitionPoints(const std::vector<Vector<Dim>>& x, const std::v
     if (settings.subdomains == 1 || x.empty()) return part;
     if (x.size() > std::size_t(std::numeric_limits<ZOLTAN_ID_TYPE>::max()))
         throw FatalError(settings.file.string(), 0, std::to_string(x.size()) + " particles are more than Zoltan's ids can count");
-    ensureMpiInitialised("Zoltan");
-    static const bool initialised = [] {
-        float version = 0;
-        return Zoltan_Initialize(0, nullptr, &version) == ZOLTAN_OK;
-    }();
-    if (!initialised) throw FatalError("Zoltan could not be initialised");
+    initialiseZoltan();
     Points<Dim> points{x, w};
-    auto z = configure(points, settings);
-    int changes = 0, gidEntries = 0, lidEntries = 0, nImport = 0, nExport = 0;
-    ZOLTAN_ID_PTR importGids = nullptr, importLids = nullptr, exportGids = nullptr, exportLids = nullptr;
-    int *importProcs = nullptr, *importParts = nullptr, *exportProcs = nullptr, *exportParts = nullptr;
-    const int rc = Zoltan_LB_Partition(z.get(), &changes, &gidEntries, &lidEntries, &nImport, &importGids, &importLids,
-                                       &importProcs, &importParts, &nExport, &exportGids, &exportLids, &exportProcs,
-                                       &exportParts);
-    // With RETURN_LISTS PARTS the export lists hold every point with its part.
-    const bool ok = rc == ZOLTAN_OK || rc == ZOLTAN_WARN;
-    if (ok)
-        for (int k = 0; k < nExport; ++k) part[exportLids[k]] = exportParts[k];
-    Zoltan_LB_Free_Part(&importGids, &importLids, &importProcs, &importParts);
-    Zoltan_LB_Free_Part(&exportGids, &exportLids, &exportProcs, &exportParts);
-    if (!ok)
-        throw FatalError(settings.file.string(), 0, "Zoltan's " + settings.methodName + " partition failed (code "
-                                                        + std::to_string(rc) + ")");
+    auto z = configure(points, settings, MPI_COMM_SELF);
+    runPartition(z.get(), &part, settings, "");
     return part;
 }
 

@@ -1,6 +1,7 @@
 sphdem_library(particles
     SOURCES
         particleSet/ParticleSet.C
+        particleSet/ParticleRecords.C
         neighbours/CellList.C
         neighbours/PairList.C
         kernels/Kernels.C

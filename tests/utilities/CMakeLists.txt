@@ -45,3 +45,11 @@ add_test(NAME decomposeParReconstructPar
                  $<TARGET_FILE:createParticles> $<TARGET_FILE:isphDem> $<TARGET_FILE:decomposePar>
                  $<TARGET_FILE:reconstructPar> $<TARGET_FILE:sphdemDictionary>)
 set_tests_properties(decomposeParReconstructPar PROPERTIES LABELS utilities)
+
+# isphDem -parallel on 2 and 4 processes (mpirun, oversubscribed on 2 cores) against the serial
+# run; killed with SIGKILL and restarted; wrong process counts and undecomposed cases refused.
+add_test(NAME isphDemParallelMatchesSerial
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testParallelRun.sh ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/granularCollapse
+                 $<TARGET_FILE:createParticles> $<TARGET_FILE:isphDem> $<TARGET_FILE:decomposePar>
+                 $<TARGET_FILE:reconstructPar> $<TARGET_FILE:sphdemDictionary>)
+set_tests_properties(isphDemParallelMatchesSerial PROPERTIES LABELS utilities)

@@ -14,8 +14,6 @@ set -u
 python=$1 tutorial=$2
 declare -A program=([createParticles]=$3 [isphDem]=$4 [decomposePar]=$5 [reconstructPar]=$6 [sphdemDictionary]=$7)
 . "$(dirname "$0")/../common/ShellTestFunctions"
-run() { "${program[$1]}" "${@:2}" > "$work/log.$1" 2>&1 || { tail -20 "$work/log.$1"; fail "$*"; }; }
-entry() { "${program[sphdemDictionary]}" "$1" -entry "$2" -set "$3" > /dev/null || fail "setting $2 in $1"; }
 
 case=$work/collapse
 cp -r "$tutorial/system" "$tutorial/constant" -t "$(mkdir -p "$case" && echo "$case")"

@@ -1,1 +1,1 @@
-sphdem_application(isphDem SOURCES isphDem.C CoupledSolver.C CoupledSolverDryRun.C DEPENDS isph dem porosityModels coupling functionObjects)
+sphdem_application(isphDem SOURCES isphDem.C CoupledSolver.C CoupledSolverDryRun.C DEPENDS isph dem porosityModels coupling functionObjects decomposition)

@@ -1,4 +1,5 @@
 #include "CoupledSolver.H"
+#include "ParallelRun.H"
 
 #include "dictionary/Dictionary.H"
 #include "error/FatalError.H"
@@ -62,11 +63,13 @@ ParticleSet<Dim>* onlySet(std::vector<ParticleSet<Dim>>& sets, ParticleKind kind
 }  // namespace
 
 template<int Dim>
-CoupledSolver<Dim>::CoupledSolver(const ArgList& args, Time& time, PhaseTimers& timers, const volatile std::sig_atomic_t& stopSignal)
-    : args_(args), time_(time), timers_(timers), stopSignal_(stopSignal), caseDir_(args.caseDir()), wallSet_("walls", ParticleKind::wall),
-      threads_(omp_get_max_threads())
+CoupledSolver<Dim>::CoupledSolver(const ArgList& args, Time& time, PhaseTimers& timers, const volatile std::sig_atomic_t& stopSignal,
+                                  const ParallelRun* parallel)
+    : args_(args), time_(time), timers_(timers), stopSignal_(stopSignal), parallel_(parallel), caseDir_(args.caseDir()),
+      wallSet_("walls", ParticleKind::wall), threads_(omp_get_max_threads())
 {
     readSets();
+    if (parallel_) refuseInParallel();
     // Only what the case contains is built: water -> ISPH (walls as its boundary); grains -> DEM
     // (walls from constant/demProperties); both -> the coupling.
     wallSet_ = joinWalls(walls_);
@@ -88,7 +91,8 @@ void CoupledSolver<Dim>::readSets()
     sets_ = readTimeDirectory<Dim>(time_.timePath());
     for (auto& s : sets_)
     {
-        std::cout << "Read set " << s.name() << ": " << s.size() << ' ' << kindName(s.kind()) << " particles\n";
+        std::cout << "Read set " << s.name() << ": " << s.size() << ' ' << kindName(s.kind()) << " particles"
+                  << (parallel_ ? " (processor0's)" : "") << '\n';
         if (s.kind() == ParticleKind::wall) walls_.push_back(&s);
     }
     water_ = onlySet(sets_, ParticleKind::fluid, time_);
@@ -156,22 +160,69 @@ void CoupledSolver<Dim>::buildOpenBoundaries()
 }
 
 template<int Dim>
+void CoupledSolver<Dim>::refuseInParallel() const
+{
+    if (water_)
+        throw FatalError(time_.timePath().string(), 0, "isphDem -parallel runs grain-only cases so far: the water set '" + water_->name()
+                                                           + "' needs the pressure equation across processes, which is not there yet "
+                                                             "(run it without -parallel, after reconstructPar)");
+    if (args_.found("dryRun")) throw FatalError("-dryRun is for one process: run it without -parallel on the case before decomposePar");
+    const Dictionary* functions = time_.controlDict().findDict("functions");
+    if (args_.functionObjects() && functions && !functions->entries().empty())
+        throw FatalError(time_.controlDict().file(), functions->line(),
+                         "entry 'functions': isphDem -parallel does not run function objects yet; run it with -noFunctionObjects "
+                         "(and sphdemPostProcess on the times reconstructPar merges)");
+}
+
+template<int Dim>
+std::unique_ptr<DistributedGrains<Dim>> CoupledSolver<Dim>::distributeGrains(const DemSettings<Dim>& dem) const
+{
+    // The subdomains are the processes (whatever numberOfSubdomains says now); the ghosts reach
+    // as far as a DEM pair does.
+    DecompositionSettings settings = DecompositionSettings::read(caseDir_ / "system" / "decomposeParDict");
+    settings.subdomains = parallel_->size();
+    auto halo = std::make_unique<DistributedGrains<Dim>>(settings, grains_->size(), settings.weight(grains_->name(), grains_->kind()));
+    const auto& d = grains_->template field<scalar>("d");
+    const double largest = d.empty() ? 0.0 : double(*std::max_element(d.begin(), d.end()));
+    halo->setReach(halo->max(largest) * (1 + dem.neighbourSkin));
+    return halo;
+}
+
+template<int Dim>
 void CoupledSolver<Dim>::buildGrains()
 {
-    dem_ = std::make_unique<DemSolver<Dim>>(*grains_, DemSettings<Dim>::read(caseDir_), readGravity<Dim>(caseDir_), caseDir_,
-                                            time_.value(), timers_, time_.timePath() / grains_->name());
+    DemSettings<Dim> settings = DemSettings<Dim>::read(caseDir_);
+    if (parallel_) halo_ = distributeGrains(settings);
+    dem_ = std::make_unique<DemSolver<Dim>>(*grains_, std::move(settings), readGravity<Dim>(caseDir_), caseDir_, time_.value(), timers_,
+                                            time_.timePath() / grains_->name(), halo_.get());
     std::cout << '\n' << dem_->summary() << '\n';
+    if (halo_) std::cout << "  ghosts within " << halo_->reach() << " m of each subdomain: " << long(halo_->sum(long(halo_->ghosts())))
+                         << " (on processor0: " << halo_->ghosts() << " ghosts for " << halo_->owned() << " grains)\n";
+}
+
+template<int Dim>
+const std::vector<const ParticleSet<Dim>*>& CoupledSolver<Dim>::setsToWrite()
+{
+    if (!halo_) return outputSets_;
+    ownedGrains_ = std::make_unique<ParticleSet<Dim>>(*grains_);
+    for (const std::string& name : ownedGrains_->fieldNames()) ownedGrains_->fieldBase(name).resize(halo_->owned());
+    writtenSets_ = outputSets_;
+    for (auto& set : writtenSets_)
+        if (set == grains_) set = ownedGrains_.get();
+    return writtenSets_;
 }
 
 template<int Dim>
 void CoupledSolver<Dim>::startOutput()
 {
     for (const auto& s : sets_) outputSets_.push_back(&s);
-    output_ = std::make_unique<ParticleOutput<Dim>>(caseDir_, time_.value());
+    output_ = std::make_unique<ParticleOutput<Dim>>(time_.timesDir(), time_.value());  // (in parallel: processor<N>/)
     for (const ParticleSet<Dim>* w : walls_) output_->markStatic(w->name());
     tOutput_ = timers_.phase("output");
     if (args_.found("dryRun")) return;  // writes nothing
-    output_->resume(time_.value(), time_.timeIndex(), outputSets_);
+    if (parallel_) output_->joinPieces(caseDir_, parallel_->size(), parallel_->master());
+    output_->resume(time_.value(), time_.timeIndex(), setsToWrite());
+    if (parallel_ && !parallel_->master()) return;  // (the master's state opens the joined series)
     std::vector<StateSet> stateSets;
     for (const auto& s : sets_) stateSets.push_back({s.name(), s.kind()});
     writeParaViewState(caseDir_, stateSets, Dim, isph_ ? isph_->spacing() : 0.0);
@@ -458,7 +509,7 @@ void CoupledSolver<Dim>::writeAndExecute()
         // where the pressure solver forgets what it kept (GAMG's hierarchy is built anew); a stop
         // between them writes what it kept instead.
         const bool keepSolverState = isph_ && !time_.scheduledWrite();
-        output_->write(time_.timeName(), time_.value(), time_.timeIndex(), format, outputSets_, [&](const fs::path& dir) {
+        output_->write(time_.timeName(), time_.value(), time_.timeIndex(), format, setsToWrite(), [&](const fs::path& dir) {
             time_.writeState(dir);
             if (dem_) dem_->writeContactHistory(dir / grains_->name());
             if (keepSolverState) isph_->writeSolverState(dir / water_->name() / pressureSolverStateFile);
@@ -487,7 +538,7 @@ void CoupledSolver<Dim>::writeOffending(const NonFiniteState& e) const
         for (std::size_t i : e.particles())
             if (i < keep.size()) keep[i] = 1;
         bad.keep(keep);
-        const fs::path file = caseDir_ / "VTK" / (s.name() + "_error.vtp");
+        const fs::path file = time_.timesDir() / "VTK" / (s.name() + "_error.vtp");
         fs::create_directories(file.parent_path());
         writeVTP(bad, file);
         std::cerr << "\nWrote the " << bad.size() << " offending particle(s) of set '" << s.name() << "' to " << file.string()
@@ -499,6 +550,15 @@ template<int Dim>
 void CoupledSolver<Dim>::reportEnd() const
 {
     std::cout << "Threads: " << threads_.summary() << '\n';
+    if (halo_)
+    {
+        // The balance at the end: each process's grains and the ghosts it holds of the others.
+        const auto counts = halo_->gatherOnMaster({std::to_string(halo_->owned()) + " + " + std::to_string(halo_->ghosts())});
+        const double largest = halo_->max(double(halo_->owned())), mean = halo_->sum(double(halo_->owned())) / parallel_->size();
+        std::cout << "Grains per process (own + ghosts):";
+        for (const std::string& c : counts) std::cout << ' ' << c;
+        std::cout << "; largest / mean " << (mean > 0 ? largest / mean : 1.0) << '\n';
+    }
     if (!inlets_.empty() || !outlets_.empty())
     {
         const auto& m = water_->template field<scalar>("mass");

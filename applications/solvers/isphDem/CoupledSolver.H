@@ -11,7 +11,10 @@
 //   4. the water: the ISPH step, its terms updated first
 //   5. the next time step from the stable limits, then the write and the function objects
 // Each step runs on the number of threads ThreadTuner finds fastest on the machine as it is.
+// In parallel (-parallel) each process steps its subdomain's grains, with ghosts from the others
+// (DistributedGrains), and reads and writes its processor<N> directory.
 
+#include "DistributedGrains.H"
 #include "FunctionObjectList.H"
 #include "global/ArgList.H"
 #include "io/ParticleOutput.H"
@@ -38,7 +41,9 @@ class CoupledSolver
 {
 public:
     // stopSignal: set by a signal handler; at the end of the step it writes and stops.
-    CoupledSolver(const ArgList& args, Time& time, PhaseTimers& timers, const volatile std::sig_atomic_t& stopSignal);
+    // `parallel`: this process's part of a run in parallel, or null.
+    CoupledSolver(const ArgList& args, Time& time, PhaseTimers& timers, const volatile std::sig_atomic_t& stopSignal,
+                  const class ParallelRun* parallel = nullptr);
 
     // Steps to the end time; a NonFiniteState leaves the offending particles in VTK/<set>_error.vtp.
     void run();
@@ -49,6 +54,10 @@ private:
     void buildCoupling();
     void buildOpenBoundaries();
     void buildGrains();
+    void refuseInParallel() const;
+    std::unique_ptr<DistributedGrains<Dim>> distributeGrains(const DemSettings<Dim>& settings) const;
+    // The sets a write holds: in parallel this process's grains without their ghosts.
+    const std::vector<const ParticleSet<Dim>*>& setsToWrite();
     void startOutput();
     void startFunctionObjects();
     void startEnergyGuard();
@@ -76,6 +85,7 @@ private:
     Time& time_;
     PhaseTimers& timers_;
     const volatile std::sig_atomic_t& stopSignal_;
+    const class ParallelRun* parallel_;
     std::filesystem::path caseDir_;
 
     std::vector<ParticleSet<Dim>> sets_;
@@ -88,12 +98,15 @@ private:
     std::unique_ptr<IsphSolver<Dim>> isph_;
     std::unique_ptr<PorousMediumTerm<Dim>> medium_;
     std::unique_ptr<SphDemCoupling<Dim>> coupling_;
+    std::unique_ptr<DistributedGrains<Dim>> halo_;
     std::unique_ptr<DemSolver<Dim>> dem_;
     Outlets<Dim> outlets_;
     Inlets<Dim> inlets_;
 
     std::unique_ptr<ParticleOutput<Dim>> output_;
     std::vector<const ParticleSet<Dim>*> outputSets_;
+    std::unique_ptr<ParticleSet<Dim>> ownedGrains_;        // in parallel, at a write
+    std::vector<const ParticleSet<Dim>*> writtenSets_;
     std::size_t tOutput_ = 0;
     std::unique_ptr<FunctionObjectList<Dim>> functions_;
     RunState<Dim> state_;

@@ -6,6 +6,7 @@
 // at the end.
 
 #include "CoupledSolver.H"
+#include "ParallelRun.H"
 #include "error/FatalError.H"
 #include "global/ArgList.H"
 #include "io/ParticleOutput.H"
@@ -15,6 +16,7 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
+#include <memory>
 
 using namespace sphdem;
 
@@ -38,11 +40,14 @@ void onSignal(int signal)
 
 int main(int argc, char** argv)
 {
+    std::unique_ptr<ParallelRun> parallel;
     try
     {
         ArgList args("isphDem", "Stabilized ISPH water solver with DEM grains (SPH-DEM, transmissive drag model).");
         args.addBoolOption("dryRun", "Check the case: build it, take its first steps writing nothing, and report the stable step, "
                                      "the cost per step, the memory and the run's length (as OpenFOAM's -dry-run)");
+        args.addBoolOption("parallel", "Run in parallel on the case decomposePar decomposed, one process per processor<N> "
+                                       "directory: mpirun -np N isphDem -parallel (grain-only cases so far)");
         args.addNote("Reads the particle sets of the start time (made by createParticles) and the case\n"
                      "dictionaries; writes time directories and VTK/<set>.pvd. SIGTERM or SIGINT write the\n"
                      "current time and stop cleanly (a second one stops at once).");
@@ -50,19 +55,25 @@ int main(int argc, char** argv)
         // From the start, so that a signal during the set-up is not fatal: the first step writes and stops.
         std::signal(SIGTERM, onSignal);
         std::signal(SIGINT, onSignal);
-        args.printBanner(std::cout);
+        if (args.found("parallel")) parallel = std::make_unique<ParallelRun>(args.caseDir());
+        args.printBanner(std::cout, parallel ? parallel->size() : 1);
+        if (parallel) parallel->describe(std::cout);
         const auto start = std::chrono::steady_clock::now();
         PhaseTimers timers;
-        Time time(args.caseDir());
+        Time time(args.caseDir(), parallel ? parallel->processorDir() : std::filesystem::path());
+        if (parallel) parallel->checkSameStart(time.value(), time.timeName());
         std::cout << "Create time\n\nStarting from time " << time.timeName() << "\n\n";
-        if (timeDirectoryDimension(time.timePath()) == 2) CoupledSolver<2>(args, time, timers, stopSignal).run();
-        else CoupledSolver<3>(args, time, timers, stopSignal).run();
+        if (timeDirectoryDimension(time.timePath()) == 2) CoupledSolver<2>(args, time, timers, stopSignal, parallel.get()).run();
+        else CoupledSolver<3>(args, time, timers, stopSignal, parallel.get()).run();
         timers.report(std::cout, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        if (parallel) parallel->reportPhases(std::cout, timers);
         std::cout << "\nEnd\n";
         return 0;
     }
     catch (const std::exception& e)
     {
-        return reportFatalError(e);
+        const int code = reportFatalError(e);
+        if (parallel) parallel->abort(code);
+        return code;
     }
 }

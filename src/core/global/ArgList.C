@@ -173,7 +173,7 @@ void ArgList::printUsage(std::ostream& os) const
     os << "\nsphdem " << SPHDEM_VERSION << "\n";
 }
 
-void ArgList::printBanner(std::ostream& os) const
+void ArgList::printBanner(std::ostream& os, int processes) const
 {
     const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
     char host[256] = "unknown";
@@ -192,7 +192,7 @@ void ArgList::printBanner(std::ostream& os) const
        << "Host   : " << host << '\n'
        << "PID    : " << getpid() << '\n'
        << "Case   : " << std::filesystem::absolute(caseDir_).lexically_normal().string() << '\n'
-       << "nProcs : 1 (OpenMP threads: " << threads << ")\n"
+       << "nProcs : " << processes << " (OpenMP threads: " << threads << (processes > 1 ? " each" : "") << ")\n"
        << "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n";
 }
 

@@ -46,7 +46,8 @@ public:
 
     void printUsage(std::ostream& os) const;
     // OpenFOAM-like header: build, exec, date, host, PID, case, threads.
-    void printBanner(std::ostream& os) const;
+    // `processes`: of a run in parallel (OpenFOAM's nProcs).
+    void printBanner(std::ostream& os, int processes = 1) const;
 
 private:
     struct Option

@@ -19,6 +19,10 @@ public:
     std::size_t phase(const std::string& name);
     void add(std::size_t phase, double seconds) { phases_[phase].seconds += seconds, ++phases_[phase].calls; }
     double seconds(const std::string& name) const;
+    // The phases in the order they were created (the same on every process of a run in parallel).
+    std::size_t size() const { return phases_.size(); }
+    const std::string& name(std::size_t phase) const { return phases_[phase].name; }
+    double secondsOf(std::size_t phase) const { return phases_[phase].seconds; }
 
     // Table of phases with seconds, share of the total and calls; `total` is the run's wall time.
     void report(std::ostream& os, double total) const;

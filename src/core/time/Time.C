@@ -21,8 +21,8 @@ namespace
 const auto positive = [](double v) { return v > 0; };
 }
 
-Time::Time(const fs::path& caseDir)
-    : caseDir_(caseDir), controlDictPath_(caseDir / "system" / "controlDict"),
+Time::Time(const fs::path& caseDir, const fs::path& timesDir)
+    : caseDir_(caseDir), timesDir_(timesDir.empty() ? caseDir : timesDir), controlDictPath_(caseDir / "system" / "controlDict"),
       clockStart_(std::chrono::steady_clock::now()), cpuStart_(std::clock())
 {
     controlDict_ = Dictionary::read(controlDictPath_);
@@ -32,7 +32,7 @@ Time::Time(const fs::path& caseDir)
     startFrom_ = selectNamedOrDefault<StartFrom>(controlDict_, "startFrom",
         {{"firstTime", StartFrom::firstTime}, {"startTime", StartFrom::startTime}, {"latestTime", StartFrom::latestTime}},
         "startFrom", StartFrom::startTime);
-    const auto times = timeDirectories(caseDir_);
+    const auto times = timeDirectories(timesDir_);
     switch (startFrom_)
     {
         case StartFrom::startTime: startTime_ = controlDict_.get<double>("startTime"); break;
@@ -50,7 +50,7 @@ Time::Time(const fs::path& caseDir)
                              + timeName(endTime_));
     value_ = startTime_;
     deltaT0_ = deltaT_;
-    const fs::path state = caseDir_ / timeName(startTime_) / "uniform" / "time";
+    const fs::path state = timesDir_ / timeName(startTime_) / "uniform" / "time";
     if (fs::exists(state))
     {
         const Dictionary d = Dictionary::read(state);
@@ -329,7 +329,7 @@ void Time::recordWrite(const std::string& name)
     {
         while (long(writtenTimes_.size()) > purgeWrite_)
         {
-            fs::remove_all(caseDir_ / writtenTimes_.front());
+            fs::remove_all(timesDir_ / writtenTimes_.front());
             writtenTimes_.pop_front();
         }
     }

@@ -25,8 +25,9 @@ public:
     enum class WriteControl { timeStep, runTime, adjustableRunTime, clockTime, cpuTime };
     enum class WriteFormat { ascii, binary };
 
-    // Reads <caseDir>/system/controlDict and sets the start time (from startFrom).
-    explicit Time(const std::filesystem::path& caseDir);
+    // Reads <caseDir>/system/controlDict and sets the start time (from startFrom). The time
+    // directories are in `timesDir`: the case itself, or a process's processor<N> of a run in parallel.
+    explicit Time(const std::filesystem::path& caseDir, const std::filesystem::path& timesDir = {});
 
     // ---- state ----
     double value() const { return value_; }
@@ -38,7 +39,8 @@ public:
     std::string timeName() const { return timeName(value_); }
     std::string timeName(double t) const;
     std::filesystem::path caseDir() const { return caseDir_; }
-    std::filesystem::path timePath() const { return caseDir_ / timeName(); }
+    std::filesystem::path timePath() const { return timesDir_ / timeName(); }
+    const std::filesystem::path& timesDir() const { return timesDir_; }
     const Dictionary& controlDict() const { return controlDict_; }
 
     // ---- settings ----
@@ -103,6 +105,7 @@ private:
     long runTimeWriteIndex(double stepTaken) const;
 
     std::filesystem::path caseDir_;
+    std::filesystem::path timesDir_;
     std::filesystem::path controlDictPath_;
     Dictionary controlDict_;
     std::filesystem::file_time_type controlDictTime_;

@@ -33,10 +33,12 @@ std::string str(double v)
 
 template<int Dim>
 DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, const Vector<Dim>& gravity,
-                          const fs::path& caseDir, double startTime, PhaseTimers& timers, const fs::path& historyDir)
-    : grains_(grains), settings_(std::move(settings)), gravity_(gravity), caseDir_(caseDir), timers_(timers),
+                          const fs::path& caseDir, double startTime, PhaseTimers& timers, const fs::path& historyDir,
+                          GrainHalo<Dim>* halo)
+    : grains_(grains), halo_(halo), settings_(std::move(settings)), gravity_(gravity), caseDir_(caseDir), timers_(timers),
       tSearch_(timers.phase("DEM neighbour search")), tContacts_(timers.phase("DEM contacts")),
-      tIntegrate_(timers.phase("DEM integration")), time_(startTime), startTime_(startTime)
+      tIntegrate_(timers.phase("DEM integration")), tExchange_(halo ? timers.phase("DEM ghost exchange") : 0), time_(startTime),
+      startTime_(startTime)
 {
     for (const char* f : {"d", "mass", "U"})
         if (!grains_.hasField(f))
@@ -53,10 +55,12 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
     const Dictionary& dict = settings_.dict;
     // The mean mass sets the stiffness from a collision time. Summed in sorted order, so that it
     // does not depend on the grains' order in memory (a restart reads them sorted by cell, and a
-    // stiffness one bit off makes the continued run drift from the uninterrupted one).
+    // stiffness one bit off makes the continued run drift from the uninterrupted one). Across
+    // processes the sums of their sorted masses are added, which may differ by round-off.
     std::vector<double> mass = grains_.template field<scalar>("mass");
     std::sort(mass.begin(), mass.end());
-    const double meanMass = mass.empty() ? 1 : std::accumulate(mass.begin(), mass.end(), 0.0) / double(mass.size());
+    const double count = globalSum(double(mass.size()));
+    const double meanMass = count == 0 ? 1 : globalSum(std::accumulate(mass.begin(), mass.end(), 0.0)) / count;
     grainGrain_ = InteractionProperties::read(dict.subDict("grainGrain"), settings_.model, meanMass / 2, false);
     if (const Dictionary* w = dict.findDict("walls"))
         for (const Entry& e : w->entries())
@@ -92,15 +96,25 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
         history.orientByIds(grains_.id());
     }
     // A restart builds the neighbour list from the positions of the last build in the same grain
-    // order, so it lists the same pairs in the same order as the uninterrupted run did.
+    // order, so it lists the same pairs in the same order as the uninterrupted run did. Across
+    // processes the grains first go to the subdomains of this run, their springs with them.
     auto& origin = grains_.template field<Vector<Dim>>("verletOrigin");
-    if (haveOrigin && restarted)
+    if (halo_)
+    {
+        startSprings_ = adoptHistory(history);
+        rebuildPairs(true);
+    }
+    else if (haveOrigin && restarted)
     {
         const PhaseTimers::Scope s(timers_, tSearch_);
         pairs_.rebuild(origin, radius_, skin_);
+        pairs_.restore(adoptHistory(history), grains_.id());
     }
-    else rebuildPairs(true);
-    restoreContactHistory(history);
+    else
+    {
+        rebuildPairs(true);
+        pairs_.restore(adoptHistory(history), grains_.id());
+    }
     if (!restarted) evaluateForces(0, nullptr);
     lost_.assign(grains_.size(), 0);
 }
@@ -129,6 +143,7 @@ void DemSolver<Dim>::updateDerived()
         inertia_[i] = settings_.momentOfInertia(m[i], d[i]);
         maxDiameter_ = std::max(maxDiameter_, d[i]);
     }
+    maxDiameter_ = globalMax(maxDiameter_);  // the skin, and so the rebuilds, the same on every process
     skin_ = settings_.neighbourSkin * maxDiameter_;
     fixed_.clear();
     if (grains_.hasField("fixed"))
@@ -150,10 +165,11 @@ void DemSolver<Dim>::computeContactTime()
 {
     contactTime_ = 1e300;
     rollingLimit_ = 1e300;
-    if (grains_.size() == 0) return;
     const auto& m = grains_.template field<scalar>("mass");
-    const double mMin = *std::min_element(m.begin(), m.end());
-    const double rMin = *std::min_element(radius_.begin(), radius_.end());
+    double mMin = 1e300, rMin = 1e300;
+    for (std::size_t i = 0; i < nOwned(); ++i) mMin = std::min(mMin, double(m[i])), rMin = std::min(rMin, radius_[i]);
+    if (halo_) mMin = halo_->min(mMin), rMin = halo_->min(rMin);
+    if (mMin == 1e300) return;  // no grains
     const double iMin = settings_.inertiaFactor * mMin * rMin * rMin;
     double speed = settings_.characteristicVelocity;
     if (settings_.model.normal == NormalLaw::hertz) speed = std::max(speed, 2 * maxSpeed());
@@ -193,27 +209,69 @@ double DemSolver<Dim>::subStep() const
 }
 
 template<int Dim>
-void DemSolver<Dim>::rebuildPairs(bool sortFirst)
+void DemSolver<Dim>::rebuildPairs(bool sortFirst, const std::vector<char>* keep)
 {
     const PhaseTimers::Scope s(timers_, tSearch_);
-    auto& x = grains_.position();
-    const auto saved = pairs_.save(grains_.id());
-    if (sortFirst && grains_.size() > 1)
+    // (the springs of a read history wait here for the first build of a run across processes)
+    typename GrainPairs<Dim>::Saved saved = startSprings_.keys.empty() ? pairs_.save(grains_.id()) : std::move(startSprings_);
+    startSprings_ = {};
+    if (keep)
     {
-        CellList<Dim> cells;
-        cells.build(x, maxDiameter_ + skin_, enclosingDomain(x, maxDiameter_));
-        const std::vector<std::size_t> order = cells.cellOrder();
-        grains_.reorder(order);
-        std::vector<char> lost(lost_.size());
-        for (std::size_t i = 0; i < order.size() && i < lost.size(); ++i) lost[i] = lost_[order[i]];
-        lost_.swap(lost);
+        if (halo_) halo_->remove(grains_, *keep);
+        else grains_.keep(*keep);
+        lost_.assign(grains_.size(), 0);
+    }
+    if (halo_) migrate(saved);
+    if (sortFirst && grains_.size() > 1) sortGrainsByCell();
+    if (halo_)
+    {
+        halo_->attachGhosts(grains_);
+        lost_.resize(grains_.size(), 0);
+    }
+    if (keep || sortFirst || halo_)
+    {
         wallContacts_.clear();  // they name grains by their old indices
         wallOfContact_.clear();
         updateDerived();
     }
-    pairs_.rebuild(x, radius_, skin_);
+    auto& x = grains_.position();
+    pairs_.rebuild(x, radius_, skin_, halo_ ? &grains_.id() : nullptr);
     pairs_.restore(saved, grains_.id());
     grains_.template field<Vector<Dim>>("verletOrigin") = x;
+}
+
+template<int Dim>
+void DemSolver<Dim>::sortGrainsByCell()
+{
+    const auto& x = grains_.position();
+    CellList<Dim> cells;
+    cells.build(x, maxDiameter_ + skin_, enclosingDomain(x, maxDiameter_));
+    const std::vector<std::size_t> order = cells.cellOrder();
+    grains_.reorder(order);
+    std::vector<char> lost(lost_.size());
+    for (std::size_t i = 0; i < order.size() && i < lost.size(); ++i) lost[i] = lost_[order[i]];
+    lost_.swap(lost);
+}
+
+template<int Dim>
+void DemSolver<Dim>::migrate(typename GrainPairs<Dim>::Saved& springs)
+{
+    // Lost grains stay with the process that logged them until the advance removes them.
+    std::vector<char> stay(lost_.begin(), lost_.begin() + long(std::min(lost_.size(), nOwned())));
+    halo_->migrate(grains_, stay, springs, wallHistory_);
+    lost_ = std::move(stay);
+}
+
+template<int Dim>
+void DemSolver<Dim>::refreshGhosts()
+{
+    // The ghosts' states after the drift, with the owners' half-step and predicted velocities:
+    // all the pair forces read of the other grain.
+    auto& x = grains_.position();
+    auto& v = grains_.template field<Vector<Dim>>("U");
+    auto& w = grains_.template field<Spin<Dim>>("omega");
+    halo_->updateGhosts({{x.data(), sizeof(Vector<Dim>)}, {v.data(), sizeof(Vector<Dim>)}, {w.data(), sizeof(Spin<Dim>)},
+                         {predictedU_.data(), sizeof(Vector<Dim>)}, {predictedOmega_.data(), sizeof(Spin<Dim>)}});
 }
 
 template<int Dim>
@@ -301,6 +359,7 @@ void DemSolver<Dim>::grainWallForces(double h)
         walls_[w]->collect(grains_.position(), radius_, time_, h * (maxHalfSpeed_ + walls_[w]->velocity(time_).norm()), wallContacts_);
         wallOfContact_.resize(wallContacts_.size(), int(w));
     }
+    if (halo_) dropGhostWallContacts();
     const auto& ids = grains_.id();
     const std::size_t nc = wallContacts_.size();
     std::vector<std::size_t>& order = wallOrder_;
@@ -349,10 +408,26 @@ void DemSolver<Dim>::grainWallForces(double h)
 }
 
 template<int Dim>
+void DemSolver<Dim>::dropGhostWallContacts()
+{
+    // A ghost's wall contacts are its owner's.
+    std::size_t kept = 0;
+    for (std::size_t c = 0; c < wallContacts_.size(); ++c)
+        if (wallContacts_[c].grain < nOwned())
+        {
+            wallContacts_[kept] = wallContacts_[c];
+            wallOfContact_[kept++] = wallOfContact_[c];
+        }
+    wallContacts_.resize(kept);
+    wallOfContact_.resize(kept);
+}
+
+template<int Dim>
 void DemSolver<Dim>::evaluateForces(double h, const GrainLoads<Dim>* loads)
 {
+    timers_.time(tContacts_, [&] { predictVelocities(h, loads); });
+    if (halo_) timers_.time(tExchange_, [&] { refreshGhosts(); });
     const PhaseTimers::Scope s(timers_, tContacts_);
-    predictVelocities(h, loads);
     withContactLaws(settings_.model, [&](auto laws)
     {
         using L = decltype(laws);
@@ -411,8 +486,9 @@ void DemSolver<Dim>::kick(double h, GrainLoads<Dim>* loads)
     const auto& F = grains_.template field<Vector<Dim>>("force");
     const auto& T = grains_.template field<Spin<Dim>>("torque");
     const bool drag = loads && !loads->dragCoefficient.empty();
+    const std::size_t n = nOwned();  // the ghosts' velocities come from their owners
     #pragma omp parallel for schedule(static) if (parallel())
-    for (std::size_t i = 0; i < grains_.size(); ++i)
+    for (std::size_t i = 0; i < n; ++i)
     {
         if (isFixed(i))
         {
@@ -444,8 +520,9 @@ bool DemSolver<Dim>::drift(double h)
     const auto& origin = grains_.template field<Vector<Dim>>("verletOrigin");
     double maxMove2 = 0, maxSpeed2 = 0;
     long nonFinite = 0;  // counted apart: std::max drops a NaN
+    const std::size_t n = nOwned();
     #pragma omp parallel for schedule(static) reduction(max : maxMove2, maxSpeed2) reduction(+ : nonFinite) if (parallel())
-    for (std::size_t i = 0; i < grains_.size(); ++i)
+    for (std::size_t i = 0; i < n; ++i)
     {
         x[i] += h * v[i];
         const double move2 = (x[i] - origin[i]).squaredNorm();
@@ -454,13 +531,14 @@ bool DemSolver<Dim>::drift(double h)
         if (!std::isfinite(move2)) ++nonFinite;
     }
     maxHalfSpeed_ = std::sqrt(maxSpeed2);
-    if (nonFinite > 0 || !std::isfinite(maxMove2))
+    const bool bad = nonFinite > 0 || !std::isfinite(maxMove2);
+    if (halo_ ? halo_->any(bad) : bad)  // every process stops, the one with the bad grains saying which
     {
         // The grains that went bad are put back where the last neighbour-list build saw them
         // (finite, within the skin of where they were), for the error snapshot.
         std::string ids;
         std::vector<std::size_t> bad;
-        for (std::size_t i = 0; i < grains_.size(); ++i)
+        for (std::size_t i = 0; i < n; ++i)
             if (!std::isfinite((x[i] - origin[i]).squaredNorm()))
             {
                 if (ids.size() < 200) ids += " " + std::to_string(grains_.id()[i]);
@@ -473,7 +551,8 @@ bool DemSolver<Dim>::drift(double h)
     }
     if (settings_.bounded) findLostGrains();
     // Rebuild when a grain may have moved into a pair not listed (half the skin each way).
-    return 4 * maxMove2 > skin_ * skin_;
+    const bool rebuild = 4 * maxMove2 > skin_ * skin_;
+    return halo_ ? halo_->any(rebuild) : rebuild;
 }
 
 template<int Dim>
@@ -481,7 +560,7 @@ void DemSolver<Dim>::findLostGrains()
 {
     const auto& x = grains_.position();
     const auto& v = grains_.template field<Vector<Dim>>("U");
-    for (std::size_t i = 0; i < grains_.size(); ++i)
+    for (std::size_t i = 0; i < nOwned(); ++i)
     {
         if (lost_[i]) continue;
         if ((x[i].array() >= settings_.boundsMin.array()).all() && (x[i].array() <= settings_.boundsMax.array()).all()) continue;
@@ -492,14 +571,12 @@ void DemSolver<Dim>::findLostGrains()
         for (int k = 0; k < Dim; ++k) os << ' ' << x[i][k];
         for (int k = 0; k < Dim; ++k) os << ' ' << v[i][k];
         lostLog_.push_back(os.str());
-        lostIds_.push_back(grains_.id()[i]);
     }
 }
 
 template<int Dim>
-void DemSolver<Dim>::removeLostGrains()
+void DemSolver<Dim>::writeLostGrains(const std::vector<std::string>& lines) const
 {
-    if (lostLog_.empty()) return;
     std::ostringstream startName;  // the start time as OpenFOAM names time directories
     startName << startTime_;
     const fs::path dir = caseDir_ / "postProcessing" / "lostGrains" / startName.str();
@@ -509,30 +586,41 @@ void DemSolver<Dim>::removeLostGrains()
     std::ofstream os(file, std::ios::app);
     if (fresh) os << "# grains that left the bounds of constant/demProperties\n# time id x y" << (Dim == 3 ? " z" : "")
                   << " Ux Uy" << (Dim == 3 ? " Uz" : "") << '\n';
-    for (const std::string& line : lostLog_) os << line << '\n';
-    os.close();
+    for (const std::string& line : lines) os << line << '\n';
+}
+
+template<int Dim>
+void DemSolver<Dim>::removeLostGrains()
+{
+    // Across processes every one takes part: the master logs the lines of all, and the removal
+    // rebuilds the ghosts.
+    const long n = halo_ ? halo_->sum(long(lostLog_.size())) : long(lostLog_.size());
+    if (n == 0) return;
+    const std::vector<std::string> lines = halo_ ? halo_->gatherOnMaster(lostLog_) : lostLog_;
+    if (!halo_ || halo_->isMaster()) writeLostGrains(lines);
     std::string ids;
-    for (std::size_t k = 0; k < lostIds_.size() && k < 20; ++k) ids += " " + std::to_string(lostIds_[k]);
-    if (lostIds_.size() > 20) ids += " ...";
-    const std::size_t n = lostLog_.size();
+    for (std::size_t k = 0; k < lines.size() && k < 20; ++k)
+    {
+        std::istringstream line(lines[k]);
+        double t;
+        label id;
+        line >> t >> id;
+        ids += " " + std::to_string(id);
+    }
+    if (n > 20) ids += " ...";
     lostLog_.clear();
-    lostIds_.clear();
+    std::ostringstream startName;
+    startName << startTime_;
+    const std::string file = (caseDir_ / "postProcessing" / "lostGrains" / startName.str() / "lostGrains.dat").string();
     if (settings_.onExit == LostGrainAction::stop)
         throw FatalError(settings_.dict.file(), settings_.dict.findDict("bounds")->line(),
-                         std::to_string(n) + " grain(s) left the bounds (ids" + ids + ", listed in " + file.string()
+                         std::to_string(n) + " grain(s) left the bounds (ids" + ids + ", listed in " + file
                              + "); bounds { onExit stop; } stops the run (onExit remove takes them out instead)");
     std::vector<char> keep(grains_.size());
     for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = !lost_[i];
-    const auto saved = pairs_.save(grains_.id());
-    grains_.keep(keep);
-    wallContacts_.clear();  // they name grains by their old indices
-    wallOfContact_.clear();
-    updateDerived();
-    pairs_.rebuild(grains_.position(), radius_, skin_);
-    pairs_.restore(saved, grains_.id());
-    grains_.template field<Vector<Dim>>("verletOrigin") = grains_.position();
-    lost_.assign(grains_.size(), 0);
-    std::cout << "DEM: removed " << n << " grain(s) that left the bounds (ids" << ids << "), " << grains_.size() << " left\n";
+    rebuildPairs(false, &keep);
+    std::cout << "DEM: removed " << n << " grain(s) that left the bounds (ids" << ids << "), "
+              << long(globalSum(double(nOwned()))) << " left\n";
 }
 
 template<int Dim>
@@ -540,7 +628,7 @@ void DemSolver<Dim>::advance(double dt, GrainLoads<Dim>* loads)
 {
     if (settings_.model.normal == NormalLaw::hertz) computeContactTime();
     if (loads && !loads->dragCoefficient.empty()) loads->meanDrag.assign(grains_.size(), Vector<Dim>::Zero());
-    if (grains_.size() == 0)
+    if (globalSum(double(nOwned())) == 0)  // (a process without grains of its own still takes the sub-steps)
     {
         time_ += dt;
         lastSubSteps_ = 0;
@@ -569,6 +657,9 @@ void DemSolver<Dim>::advance(double dt, GrainLoads<Dim>* loads)
     time_ = t0 + dt;
     wallLoad_ = wallLoadSum_;
     for (auto& f : wallLoad_) f /= double(std::max(1L, wallLoadSteps_));
+    if (halo_)
+        for (auto& f : wallLoad_)
+            for (int k = 0; k < Dim; ++k) f[k] = halo_->sum(f[k]);
     wallLoadSum_.clear();
     if (loads && !loads->dragCoefficient.empty())
         for (auto& f : loads->meanDrag) f /= dt;
@@ -592,13 +683,16 @@ Vector<Dim> DemSolver<Dim>::wallLoad(const std::string& name) const
 template<int Dim>
 std::size_t DemSolver<Dim>::nWallContacts() const
 {
-    return std::size_t(std::count_if(wallContacts_.begin(), wallContacts_.end(), [](const auto& c) { return c.overlap > 0; }));
+    return std::size_t(globalSum(double(std::count_if(wallContacts_.begin(), wallContacts_.end(), [](const auto& c) { return c.overlap > 0; }))));
 }
 
 template<int Dim>
 std::size_t DemSolver<Dim>::nGrainContacts() const
 {
-    return std::size_t(std::count(pairs_.touching.begin(), pairs_.touching.end(), 1));
+    // A pair with a ghost is counted by the process of its lower-id grain (its `first`).
+    std::size_t n = 0;
+    for (std::size_t c = 0; c < pairs_.size(); ++c) n += pairs_.touching[c] && pairs_.first[c] < nOwned();
+    return std::size_t(globalSum(double(n)));
 }
 
 template<int Dim>
@@ -613,15 +707,16 @@ double DemSolver<Dim>::maxOverlapRatio() const
         worst = std::max(worst, overlap / (radius_[i] + radius_[j]));
     }
     for (const auto& c : wallContacts_) worst = std::max(worst, c.overlap / (2 * radius_[c.grain]));
-    return worst;
+    return globalMax(worst);
 }
 
 template<int Dim>
 double DemSolver<Dim>::maxSpeed() const
 {
+    const auto& v = grains_.template field<Vector<Dim>>("U");
     double s = 0;
-    for (const auto& v : grains_.template field<Vector<Dim>>("U")) s = std::max(s, v.norm());
-    return s;
+    for (std::size_t i = 0; i < nOwned(); ++i) s = std::max(s, v[i].norm());
+    return globalMax(s);
 }
 
 template<int Dim>
@@ -630,8 +725,8 @@ double DemSolver<Dim>::translationalEnergy() const
     const auto& v = grains_.template field<Vector<Dim>>("U");
     const auto& m = grains_.template field<scalar>("mass");
     double e = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) e += 0.5 * m[i] * v[i].squaredNorm();
-    return e;
+    for (std::size_t i = 0; i < nOwned(); ++i) e += 0.5 * m[i] * v[i].squaredNorm();
+    return globalSum(e);
 }
 
 template<int Dim>
@@ -639,8 +734,8 @@ double DemSolver<Dim>::rotationalEnergy() const
 {
     const auto& w = grains_.template field<Spin<Dim>>("omega");
     double e = 0;
-    for (std::size_t i = 0; i < w.size(); ++i) e += 0.5 * inertia_[i] * spinNorm(w[i]) * spinNorm(w[i]);
-    return e;
+    for (std::size_t i = 0; i < nOwned(); ++i) e += 0.5 * inertia_[i] * spinNorm(w[i]) * spinNorm(w[i]);
+    return globalSum(e);
 }
 
 template<int Dim>
@@ -649,15 +744,15 @@ double DemSolver<Dim>::potentialEnergy() const
     const auto& x = grains_.position();
     const auto& m = grains_.template field<scalar>("mass");
     double e = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) e -= m[i] * gravity_.dot(x[i]);
-    return e;
+    for (std::size_t i = 0; i < nOwned(); ++i) e -= m[i] * gravity_.dot(x[i]);
+    return globalSum(e);
 }
 
 template<int Dim>
 std::string DemSolver<Dim>::summary() const
 {
     std::ostringstream os;
-    os << "DEM: " << grains_.size() << " grains (d " << str(maxDiameter_) << " m max), " << walls_.size() << " walls; "
+    os << "DEM: " << long(globalSum(double(nOwned()))) << " grains (d " << str(maxDiameter_) << " m max), " << walls_.size() << " walls; "
        << settings_.model.describe() << "\n  contact time t_c = " << str(contactTime_) << " s (" << contactTimeSource_
        << "), sub-step " << str(subStep()) << " s" << (settings_.fixedDeltaT > 0 ? " (deltaT of demProperties)" : "")
        << "\n  grain-grain: e " << grainGrain_.restitution << ", mu " << grainGrain_.friction;
@@ -671,7 +766,7 @@ std::string DemSolver<Dim>::summary() const
 template<int Dim>
 void DemSolver<Dim>::writeContactHistory(const fs::path& setDir) const
 {
-    const auto saved = pairs_.save(grains_.id());
+    const auto saved = pairs_.save(grains_.id(), nOwned());  // (two ghosts' pair is written by their owners)
     ContactHistoryFile<Dim> file;
     for (std::size_t k = 0; k < saved.keys.size(); ++k)
         file.grainPairs.push_back({label(saved.keys[k] >> 32), label(saved.keys[k] & 0xffffffffu)});
@@ -682,7 +777,7 @@ void DemSolver<Dim>::writeContactHistory(const fs::path& setDir) const
 }
 
 template<int Dim>
-void DemSolver<Dim>::restoreContactHistory(const ContactHistoryFile<Dim>& file)
+typename GrainPairs<Dim>::Saved DemSolver<Dim>::adoptHistory(const ContactHistoryFile<Dim>& file)
 {
     // Merged into an empty history: sorted by key, as a decomposed run's pieces need to be.
     ContactHistoryFile<Dim> history;
@@ -690,10 +785,10 @@ void DemSolver<Dim>::restoreContactHistory(const ContactHistoryFile<Dim>& file)
     typename GrainPairs<Dim>::Saved saved;
     for (const auto& [a, b] : history.grainPairs) saved.keys.push_back(GrainPairs<Dim>::key(a, b));
     saved.springs = history.grainPairSprings;
-    pairs_.restore(saved, grains_.id());
     std::vector<typename WallContactHistory<Dim>::Key> keys;
     for (const auto& [id, wall, feature] : history.wallContacts) keys.emplace_back(id, int(wall), long(feature));
     wallHistory_.store(keys, history.wallContactSprings);
+    return saved;
 }
 
 template class DemSolver<2>;

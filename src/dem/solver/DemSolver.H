@@ -12,6 +12,7 @@
 // meet the other grains as contacts of infinite mass (as a wall would).
 
 #include "ContactHistoryFile.H"
+#include "GrainHalo.H"
 #include "GrainPairs.H"
 #include "DemSettings.H"
 #include "WallContactHistory.H"
@@ -45,10 +46,12 @@ class DemSolver
 public:
     // `grains` needs the fields d, mass and U; the solver adds omega, force, torque, nContacts
     // and verletOrigin. `historyDir` is the set's directory of the start time (its
-    // contactHistory file is read if present); empty for a fresh start.
+    // contactHistory file is read if present); empty for a fresh start. With a `halo` (a run
+    // across processes) the set holds this process's grains and, after them, its ghosts; every
+    // statistic below is then over all processes.
     DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, const Vector<Dim>& gravity,
               const std::filesystem::path& caseDir, double startTime, PhaseTimers& timers,
-              const std::filesystem::path& historyDir = {});
+              const std::filesystem::path& historyDir = {}, GrainHalo<Dim>* halo = nullptr);
 
     // The DEM step: t_c / N (or the user's deltaT, refused above t_c / 10).
     double subStep() const;
@@ -92,12 +95,24 @@ public:
     Vector<Dim> wallLoad(const std::string& name) const;
     std::string summary() const;
     const ParticleSet<Dim>& grains() const { return grains_; }
+    // This process's grains, [0, nOwned()) of the set (all of them without a halo).
+    std::size_t nOwned() const { return halo_ ? halo_->owned() : grains_.size(); }
 
 private:
     void updateDerived();
     bool parallel() const;
     void computeContactTime();
-    void rebuildPairs(bool sortFirst);
+    // A new neighbour list, its springs carried over by ids: first the grains not in `keep`
+    // are removed, across processes the grains move to their subdomains, then (sortFirst) they
+    // are sorted by cell, and the ghosts are attached.
+    void rebuildPairs(bool sortFirst, const std::vector<char>* keep = nullptr);
+    void sortGrainsByCell();
+    void migrate(typename GrainPairs<Dim>::Saved& springs);
+    void refreshGhosts();
+    void dropGhostWallContacts();
+    // Over the processes with a halo, as is without.
+    double globalSum(double v) const { return halo_ ? halo_->sum(v) : v; }
+    double globalMax(double v) const { return halo_ ? halo_->max(v) : v; }
     void evaluateForces(double h, const GrainLoads<Dim>* loads);
     void predictVelocities(double h, const GrainLoads<Dim>* loads);
     template<class L> void grainGrainForces(double h);
@@ -110,15 +125,18 @@ private:
     bool isFixed(std::size_t i) const { return !fixed_.empty() && fixed_[i]; }
     // m_i m_j / (m_i + m_j), or the moving grain's mass against a fixed one (of either).
     double effectiveMass(const std::vector<scalar>& m, std::size_t i, std::size_t j) const;
-    // The springs of a read contactHistory into the pairs built from the grains now.
-    void restoreContactHistory(const ContactHistoryFile<Dim>& history);
+    // Its grain-pair springs by key; its wall springs go straight into wallHistory_.
+    typename GrainPairs<Dim>::Saved adoptHistory(const ContactHistoryFile<Dim>& history);
+    void writeLostGrains(const std::vector<std::string>& lines) const;
 
     ParticleSet<Dim>& grains_;
+    GrainHalo<Dim>* halo_;
+    typename GrainPairs<Dim>::Saved startSprings_;  // a run across processes: the read history, until the first build
     DemSettings<Dim> settings_;
     Vector<Dim> gravity_;
     std::filesystem::path caseDir_;
     PhaseTimers& timers_;
-    std::size_t tSearch_, tContacts_, tIntegrate_;
+    std::size_t tSearch_, tContacts_, tIntegrate_, tExchange_;  // (the search includes moving grains between processes)
     double time_;
     double startTime_;
 
@@ -151,7 +169,6 @@ private:
     double lastH_ = 0;
     std::vector<char> lost_;
     std::vector<std::string> lostLog_;
-    std::vector<label> lostIds_;
 };
 
 extern template class DemSolver<2>;

@@ -25,11 +25,11 @@ std::uint64_t GrainPairs<Dim>::key(label a, label b)
 }
 
 template<int Dim>
-typename GrainPairs<Dim>::Saved GrainPairs<Dim>::save(const std::vector<label>& ids) const
+typename GrainPairs<Dim>::Saved GrainPairs<Dim>::save(const std::vector<label>& ids, std::size_t below) const
 {
     std::vector<std::size_t> active;
     for (std::size_t c = 0; c < size(); ++c)
-        if (spring[c].squaredNorm() > 0) active.push_back(c);
+        if (spring[c].squaredNorm() > 0 && std::min(first[c], second[c]) < below) active.push_back(c);
     std::vector<std::uint64_t> k(active.size());
     for (std::size_t a = 0; a < active.size(); ++a) k[a] = key(ids[first[active[a]]], ids[second[active[a]]]);
     std::vector<std::size_t> order(active.size());
@@ -62,7 +62,7 @@ void GrainPairs<Dim>::restore(const Saved& saved, const std::vector<label>& ids)
 
 template<int Dim>
 void GrainPairs<Dim>::rebuild(const std::vector<Vector<Dim>>& x, const std::vector<double>& r,
-                              double skin)
+                              double skin, const std::vector<label>* ids)
 {
     const std::size_t n = x.size();
     first.clear();
@@ -81,8 +81,9 @@ void GrainPairs<Dim>::rebuild(const std::vector<Vector<Dim>>& x, const std::vect
                 const double reach = r[i] + r[j] + skin;
                 if ((x[i] - x[j]).squaredNorm() < reach * reach)
                 {
-                    first.push_back(unsigned(i));
-                    second.push_back(j);
+                    const bool swap = ids && (*ids)[j] < (*ids)[i];
+                    first.push_back(swap ? j : unsigned(i));
+                    second.push_back(swap ? unsigned(i) : j);
                 }
             }
     }

@@ -23,7 +23,7 @@ Domain<Dim> enclosingDomain(const std::vector<Vector<Dim>>& x, double margin);
 template<int Dim>
 struct GrainPairs
 {
-    std::vector<unsigned> first, second;        // candidate pairs, first < second (indices)
+    std::vector<unsigned> first, second;        // candidate pairs, first < second (indices, or ids: rebuild)
     std::vector<Vector<Dim>> spring;            // tangential history per candidate
     std::vector<Vector<Dim>> force;             // on `first` (the reaction acts on `second`)
     std::vector<Spin<Dim>> torqueFirst, torqueSecond;
@@ -36,7 +36,10 @@ struct GrainPairs
 
     // Rebuilds from positions x and radii r with the given skin; the springs start at zero and
     // are carried over by save() before (and before any reordering of the grains) and restore() after.
-    void rebuild(const std::vector<Vector<Dim>>& x, const std::vector<double>& r, double skin);
+    // With `ids`, each pair's first grain is the one of lower id, so that two processes that
+    // both hold a pair evaluate it with the same operands in the same order (the same bits).
+    void rebuild(const std::vector<Vector<Dim>>& x, const std::vector<double>& r, double skin,
+                 const std::vector<label>* ids = nullptr);
 
     // Springs of touching pairs, keyed by ids (for restarts and rebuilds). A pair's spring is
     // the slip of `first` against `second` and changes sign with their order; saved, it is the
@@ -47,7 +50,8 @@ struct GrainPairs
         std::vector<std::uint64_t> keys;   // sorted
         std::vector<Vector<Dim>> springs;  // of the lower id against the higher
     };
-    Saved save(const std::vector<label>& ids) const;
+    // Only pairs with a grain of index below `below` (a process's own grains, not two ghosts).
+    Saved save(const std::vector<label>& ids, std::size_t below = std::size_t(-1)) const;
     void restore(const Saved& saved, const std::vector<label>& ids);
 
     static std::uint64_t key(label a, label b);

@@ -14,6 +14,15 @@ ParticleOutput<Dim>::ParticleOutput(fs::path caseDir, double restartTime)
 {}
 
 template<int Dim>
+void ParticleOutput<Dim>::joinPieces(const fs::path& caseDir, int processors, bool master)
+{
+    if (!master) return;
+    joinedDir_ = caseDir / "VTK";
+    processors_ = processors;
+    fs::create_directories(joinedDir_);
+}
+
+template<int Dim>
 fs::path ParticleOutput<Dim>::write(const std::string& timeName, double time, long index, StreamFormat format,
                                     const std::vector<const ParticleSet<Dim>*>& sets,
                                     const std::function<void(const fs::path&)>& extra)
@@ -56,6 +65,15 @@ void ParticleOutput<Dim>::writeVTK(const ParticleSet<Dim>& set, double time, lon
     const std::string file = set.name() + "_" + std::to_string(index) + ".vtp";
     writeVTP(set, caseDir_ / "VTK" / file);
     series(set.name()).add(time, file);
+    if (joinedDir_.empty()) return;
+    std::vector<std::string> pieces;
+    for (int p = 0; p < processors_; ++p) pieces.push_back("../processor" + std::to_string(p) + "/VTK/" + file);
+    const std::string joined = set.name() + "_" + std::to_string(index) + ".pvtp";
+    writePVTP(set, joinedDir_ / joined, pieces);
+    auto it = joinedSeries_.find(set.name());
+    if (it == joinedSeries_.end())
+        it = joinedSeries_.emplace(set.name(), PVDSeries(joinedDir_ / (set.name() + ".pvd"), restartTime_)).first;
+    it->second.add(time, joined);
 }
 
 template class ParticleOutput<2>;

@@ -23,6 +23,11 @@ public:
     // Series entries at or after `restartTime` are dropped (a continued run rewrites them).
     ParticleOutput(std::filesystem::path caseDir, double restartTime);
 
+    // A run in parallel: this process writes its pieces under its processor<N> (the `caseDir`
+    // given above); the master also writes <case>/VTK/<set>_<index>.pvtp, which joins the pieces
+    // of all `processors`, and the <case>/VTK/<set>.pvd series of those.
+    void joinPieces(const std::filesystem::path& caseDir, int processors, bool master);
+
     // A set that never changes (fixed walls) goes to VTK only at the first write of the run; the
     // time directories keep it at every write, since a restart reads them.
     void markStatic(const std::string& set) { static_.insert(set); }
@@ -45,6 +50,9 @@ private:
     std::filesystem::path caseDir_;
     double restartTime_;
     std::map<std::string, PVDSeries> series_;
+    std::filesystem::path joinedDir_;  // <case>/VTK of a run in parallel (empty: not one)
+    int processors_ = 0;
+    std::map<std::string, PVDSeries> joinedSeries_;  // the master's
     std::set<std::string> static_;
 };
 

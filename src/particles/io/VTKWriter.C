@@ -125,6 +125,26 @@ void writeVTP(const ParticleSet<Dim>& set, const fs::path& file, const std::vect
     writePolyData(*poly, file);
 }
 
+template<int Dim>
+void writePVTP(const ParticleSet<Dim>& set, const fs::path& file, const std::vector<std::string>& pieces)
+{
+    // The arrays as writeVTP writes them: labels Int64, scalars Float64, vectors 3 x Float64.
+    writeFileAtomically(file, [&](std::ostream& os) {
+        os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PPolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+           << "  <PPolyData GhostLevel=\"0\">\n    <PPointData>\n";
+        for (const std::string& name : set.fieldNames())
+        {
+            if (name == "position") continue;
+            const FieldType type = set.fieldBase(name).type();
+            os << "      <PDataArray type=\"" << (type == FieldType::label ? "Int64" : "Float64") << "\" Name=\"" << name << '"'
+               << (type == FieldType::vector ? " NumberOfComponents=\"3\"" : "") << "/>\n";
+        }
+        os << "    </PPointData>\n    <PPoints>\n      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+        for (const std::string& piece : pieces) os << "    <Piece Source=\"" << piece << "\"/>\n";
+        os << "  </PPolyData>\n</VTKFile>\n";
+    });
+}
+
 PVDSeries::PVDSeries(fs::path pvdFile, double restartTime) : file_(std::move(pvdFile))
 {
     if (!fs::exists(file_)) return;
@@ -169,5 +189,7 @@ void PVDSeries::write() const
 
 template void writeVTP<2>(const ParticleSet<2>&, const fs::path&, const std::vector<std::string>&);
 template void writeVTP<3>(const ParticleSet<3>&, const fs::path&, const std::vector<std::string>&);
+template void writePVTP<2>(const ParticleSet<2>&, const fs::path&, const std::vector<std::string>&);
+template void writePVTP<3>(const ParticleSet<3>&, const fs::path&, const std::vector<std::string>&);
 
 }  // namespace sphdem

@@ -5,6 +5,7 @@
 #include "parallel/WaitPolicy.H"
 #include "primitives/Vector.H"
 
+#include <cstring>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -31,6 +32,11 @@ public:
     // Appends the values of `tail`, a field of the same type (another subdomain's piece).
     virtual void append(const ParticleFieldBase& tail) = 0;
     virtual std::unique_ptr<ParticleFieldBase> clone() const = 0;
+    // One particle's value as bytes, for messages between processes (every value type is a
+    // plain array of numbers): the bytes per value, a copy out and an append from a copy.
+    virtual std::size_t valueBytes() const = 0;
+    virtual void copyValue(std::size_t i, char* out) const = 0;
+    virtual void appendValue(const char* in) = 0;
 
 private:
     std::string name_;
@@ -72,6 +78,13 @@ public:
         data_.insert(data_.end(), values.begin(), values.end());
     }
     std::unique_ptr<ParticleFieldBase> clone() const override { return std::make_unique<ParticleField<T>>(*this); }
+    std::size_t valueBytes() const override { return sizeof(T); }
+    void copyValue(std::size_t i, char* out) const override { std::memcpy(out, &data_[i], sizeof(T)); }
+    void appendValue(const char* in) override
+    {
+        data_.emplace_back();
+        std::memcpy(static_cast<void*>(&data_.back()), in, sizeof(T));  // a plain array of numbers
+    }
 
     std::vector<T>& data() { return data_; }
     const std::vector<T>& data() const { return data_; }
