@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <numeric>
 
 namespace sphdem
 {
@@ -14,7 +15,7 @@ namespace
 {
 
 // Message tags of the exchanges (each uses its tag and the next).
-enum Tag { grainTag = 7100, pairSpringTag = 7110, wallSpringTag = 7120, ghostTag = 7130 };
+enum Tag { grainTag = 7100, pairSpringTag = 7110, wallSpringTag = 7120, ghostTag = 7130, gatherTag = 7140 };
 
 template<int Dim>
 struct PairSpringRecord
@@ -250,6 +251,34 @@ std::vector<std::string> DistributedGrains<Dim>::gatherOnMaster(const std::vecto
     for (std::size_t start = 0, end; (end = all.find('\n', start)) != std::string::npos; start = end + 1)
         out.push_back(all.substr(start, end - start));
     return out;
+}
+
+template<int Dim>
+ParticleSet<Dim> DistributedGrains<Dim>::gatherOnMaster(const ParticleSet<Dim>& grains) const
+{
+    ParticleSet<Dim> all(grains);
+    for (const std::string& name : all.fieldNames()) all.fieldBase(name).resize(0);
+    std::vector<std::size_t> own(owned_);
+    std::iota(own.begin(), own.end(), std::size_t(0));
+    const ParticleRecords<Dim> records(grains);
+    std::vector<char> send, received;
+    records.pack(grains, own, send);
+    ZoltanExchange plan(std::vector<int>(owned_, 0), gatherTag);
+    plan.exchange(send, records.bytes(), received);
+    records.append(all, received.data(), plan.received());
+    std::vector<std::size_t> byId(all.size());
+    std::iota(byId.begin(), byId.end(), std::size_t(0));
+    std::sort(byId.begin(), byId.end(), [&](std::size_t a, std::size_t b) { return all.id()[a] < all.id()[b]; });
+    all.reorder(byId);
+    return all;
+}
+
+template<int Dim>
+bool DistributedGrains<Dim>::fromMaster(bool value) const
+{
+    int v = value;
+    MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    return v != 0;
 }
 
 template class DistributedGrains<2>;

@@ -42,6 +42,11 @@ public:
     long sum(long v) const override;
     bool any(bool v) const override;
     std::vector<std::string> gatherOnMaster(const std::vector<std::string>& lines) const override;
+    // Every process's own grains of `grains`, by id, on the master (empty on the others), for
+    // what measures them all at once (the function objects).
+    ParticleSet<Dim> gatherOnMaster(const ParticleSet<Dim>& grains) const;
+    // The master's `value` on every process.
+    bool fromMaster(bool value) const;
 
 private:
     void dropGhosts(ParticleSet<Dim>& grains) const;

@@ -26,29 +26,30 @@ FunctionObject<Dim>::FunctionObject(const std::string& name, const Dictionary& d
 }
 
 template<int Dim>
-bool FunctionObject<Dim>::due(const RunState<Dim>& s)
+bool FunctionObject<Dim>::due(const RunState<Dim>& s) const
 {
     switch (control_)
     {
         case WriteControl::timeStep: return s.timeIndex % long(interval_) == 0;
         case WriteControl::writeTime: return s.writeTime;
         case WriteControl::onEnd: return s.lastStep;
-        case WriteControl::runTime:
-        {
-            // Every interval from the first step on (a little slack: 100.0000001 / 0.1 is 1000).
-            const long index = long(std::floor(s.time / interval_ + 1e-6));
-            if (index <= lastInterval_) return false;
-            lastInterval_ = index;
-            return true;
-        }
+        case WriteControl::runTime: return runTimeInterval(s) > lastInterval_;
     }
     return false;
+}
+
+template<int Dim>
+long FunctionObject<Dim>::runTimeInterval(const RunState<Dim>& s) const
+{
+    // Every interval from the first step on (a little slack: 100.0000001 / 0.1 is 1000).
+    return long(std::floor(s.time / interval_ + 1e-6));
 }
 
 template<int Dim>
 void FunctionObject<Dim>::execute(const RunState<Dim>& s)
 {
     if (!due(s)) return;
+    if (control_ == WriteControl::runTime) lastInterval_ = runTimeInterval(s);
     if (!out_.is_open())
     {
         // Opened at the first measurement, so a run that stops before its first step leaves an

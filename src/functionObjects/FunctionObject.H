@@ -89,6 +89,7 @@ public:
     virtual void start(const RunState<Dim>& state) {}
     // Measures and writes a line when writeControl says this step is due.
     void execute(const RunState<Dim>& state);
+    bool due(const RunState<Dim>& state) const;
 
 protected:
     // The lines of the header before the column names ("# " is added), and the column names
@@ -106,7 +107,7 @@ protected:
 
 private:
     enum class WriteControl { timeStep, writeTime, runTime, onEnd };
-    bool due(const RunState<Dim>& state);
+    long runTimeInterval(const RunState<Dim>& state) const;
 
     std::string name_;
     Dictionary dict_;

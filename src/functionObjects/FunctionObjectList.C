@@ -36,6 +36,14 @@ void FunctionObjectList<Dim>::execute(const RunState<Dim>& state)
     for (auto& f : objects_) f->execute(state);
 }
 
+template<int Dim>
+bool FunctionObjectList<Dim>::anyDue(const RunState<Dim>& state) const
+{
+    for (const auto& f : objects_)
+        if (f->due(state)) return true;
+    return false;
+}
+
 template class FunctionObjectList<2>;
 template class FunctionObjectList<3>;
 

@@ -24,6 +24,8 @@ public:
 
     void start(const RunState<Dim>& state);
     void execute(const RunState<Dim>& state);
+    // Whether one of them measures at this step (a run in parallel gathers the grains for it).
+    bool anyDue(const RunState<Dim>& state) const;
 
 private:
     std::vector<std::unique_ptr<FunctionObject<Dim>>> objects_;

@@ -10,15 +10,16 @@
 # - killed with SIGKILL and restarted from the processor directories, the run continues the
 #   uninterrupted one: the times before the kill bit for bit, the first one after to 1e-10 m
 #   (the restart partitions anew, so only round-off parts them: 1.4e-12 m measured after 10 ms);
-# - a case decomposed for another number of processes, one not decomposed, water, function
-#   objects and a time on some processors only are refused with what to do.
+# - the master measures the function objects on all the grains: the serial run's fronts;
+# - a case decomposed for another number of processes, one not decomposed, and a time on some
+#   processors only are refused with what to do.
 set -u
 python=$1 tutorial=$2
 declare -A program=([createParticles]=$3 [isphDem]=$4 [decomposePar]=$5 [reconstructPar]=$6 [sphdemDictionary]=$7)
 . "$(dirname "$0")/../common/ShellTestFunctions"
 # One thread per process; Open MPI refuses root and more processes than cores without these.
 mpi() { local n=$1; shift; OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe --bind-to none -np "$n" "$@"; }
-prun() { local n=$1 dir=$2; shift 2; mpi "$n" "${program[isphDem]}" -case "$dir" -parallel -noFunctionObjects "$@"; }
+prun() { local n=$1 dir=$2; shift 2; mpi "$n" "${program[isphDem]}" -case "$dir" -parallel "$@"; }
 compare() { "$python" "$(dirname "$0")/compareGrainTimes.py" "$@"; }
 # The contact counts of the first 20 steps (20 ms).
 contacts() { grep "^DEM: .* sub-steps" "$1" | head -20 | sed 's/.* s, \([0-9]* grain and [0-9]* wall contacts\).*/\1/'; }
@@ -33,7 +34,7 @@ entry "$case/system/controlDict" startFrom latestTime
 run createParticles -case "$case"
 serial=$work/serial
 cp -r "$case" "$serial"
-run isphDem -case "$serial" -noFunctionObjects
+run isphDem -case "$serial"
 mv "$work/log.isphDem" "$serial/log"
 
 decompose() {  # decompose DIR N METHOD: a copy of the case cut into N by METHOD
@@ -66,6 +67,22 @@ ids = sorted(vtk_to_numpy(r.GetOutput().GetPointData().GetArray("id")).tolist())
 sys.exit(ids != list(range(2100)))
 PY
 done
+# The function objects (the tutorial's fronts), measured by the master on all the grains: the
+# serial run's fronts to 1e-8 m over the first 20 ms, as the grains.
+"$python" - "$serial/postProcessing" "$work/np2/postProcessing" <<'PY' || fail "-np 2: the function objects' fronts are not the serial run's"
+import sys
+def rows(root, name):
+    return [[float(v) for v in line.split()] for line in open(f"{root}/{name}/0/{name}.dat") if not line.startswith('#')]
+worst = 0
+for name in ('deposit', 'columnTop'):
+    serial, parallel = rows(sys.argv[1], name), rows(sys.argv[2], name)
+    assert len(serial) == len(parallel) == 12, (name, len(serial), len(parallel))
+    early = max(abs(a - b) for s, p in zip(serial, parallel) if s[0] <= 0.02 for a, b in zip(s, p))
+    late = max(abs(a - b) for s, p in zip(serial, parallel) for a, b in zip(s, p))
+    print(f"{name}: the front of -np 2 is {early:.2g} m from the serial run's to 20 ms, {late:.2g} m to 60 ms")
+    worst = max(worst, early)
+sys.exit(worst > 1e-8)
+PY
 for t in 0.04 0.06; do  # how the difference grows (reported, not bounded: the grains' motion is chaotic)
     run reconstructPar -case "$work/np2" -time $t
     echo "-np 2: at $t s the grains are up to $(compare largest "$serial/$t/grains" "$work/np2/$t/grains") m from the serial run's"
@@ -109,6 +126,4 @@ prun 3 "$work/np2" > "$work/log.np3" 2>&1 && fail "-np 3 ran on a case decompose
 refused "$work/log.np3" "decomposed into 2 subdomains, but this run has 3 processes" "-np 3 on 2 subdomains"
 prun 2 "$serial" > "$work/log.undecomposed" 2>&1 && fail "-parallel ran on a case not decomposed"
 refused "$work/log.undecomposed" "run decomposePar first" "a case not decomposed"
-mpi 2 "${program[isphDem]}" -case "$work/np2" -parallel > "$work/log.functions" 2>&1 && fail "-parallel ran the function objects"
-refused "$work/log.functions" "entry 'functions'.*-noFunctionObjects" "function objects in parallel"
 echo "isphDem -parallel: as expected"

@@ -69,7 +69,7 @@ CoupledSolver<Dim>::CoupledSolver(const ArgList& args, Time& time, PhaseTimers& 
       wallSet_("walls", ParticleKind::wall), threads_(omp_get_max_threads())
 {
     readSets();
-    if (parallel_) refuseInParallel();
+    if (parallel_) refuseWaterInParallel();
     // Only what the case contains is built: water -> ISPH (walls as its boundary); grains -> DEM
     // (walls from constant/demProperties); both -> the coupling.
     wallSet_ = joinWalls(walls_);
@@ -160,18 +160,13 @@ void CoupledSolver<Dim>::buildOpenBoundaries()
 }
 
 template<int Dim>
-void CoupledSolver<Dim>::refuseInParallel() const
+void CoupledSolver<Dim>::refuseWaterInParallel() const
 {
     if (water_)
         throw FatalError(time_.timePath().string(), 0, "isphDem -parallel runs grain-only cases so far: the water set '" + water_->name()
                                                            + "' needs the pressure equation across processes, which is not there yet "
                                                              "(run it without -parallel, after reconstructPar)");
     if (args_.found("dryRun")) throw FatalError("-dryRun is for one process: run it without -parallel on the case before decomposePar");
-    const Dictionary* functions = time_.controlDict().findDict("functions");
-    if (args_.functionObjects() && functions && !functions->entries().empty())
-        throw FatalError(time_.controlDict().file(), functions->line(),
-                         "entry 'functions': isphDem -parallel does not run function objects yet; run it with -noFunctionObjects "
-                         "(and sphdemPostProcess on the times reconstructPar merges)");
 }
 
 template<int Dim>
@@ -521,8 +516,24 @@ void CoupledSolver<Dim>::writeAndExecute()
     }
     state_.time = time_.value(), state_.timeIndex = time_.timeIndex();
     state_.writeTime = time_.writeTime(), state_.lastStep = !time_.running();
-    functions_->execute(state_);
+    if (halo_) executeFunctionObjects();
+    else functions_->execute(state_);
     time_.printExecutionTime(std::cout);
+}
+
+template<int Dim>
+void CoupledSolver<Dim>::executeFunctionObjects()
+{
+    // The master's objects decide (their runTime intervals advance on it alone). What they read
+    // of the DEM that is a sum over processes is taken here, by every process.
+    if (!halo_->fromMaster(parallel_->master() && functions_->anyDue(state_))) return;
+    const ParticleSet<Dim> all = halo_->gatherOnMaster(*grains_);
+    const double rotational = dem_->rotationalEnergy();
+    if (!parallel_->master()) return;
+    RunState<Dim> state = state_;
+    state.grains = &all;
+    state.grainRotationalEnergy = [rotational] { return rotational; };
+    functions_->execute(state);
 }
 
 template<int Dim>

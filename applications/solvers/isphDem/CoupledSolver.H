@@ -54,7 +54,7 @@ private:
     void buildCoupling();
     void buildOpenBoundaries();
     void buildGrains();
-    void refuseInParallel() const;
+    void refuseWaterInParallel() const;
     std::unique_ptr<DistributedGrains<Dim>> distributeGrains(const DemSettings<Dim>& settings) const;
     // The sets a write holds: in parallel this process's grains without their ghosts.
     const std::vector<const ParticleSet<Dim>*>& setsToWrite();
@@ -78,6 +78,8 @@ private:
     double stableStep(const char*& limitName) const;
     void chooseNextStep();
     void writeAndExecute();
+    // In parallel the master measures, on every process's grains gathered when a function object is due.
+    void executeFunctionObjects();
     void writeOffending(const class NonFiniteState& e) const;
     void reportEnd() const;
 
