@@ -12,7 +12,7 @@ DecompositionSettings DecompositionSettings::read(const std::filesystem::path& d
         throw FatalError(dictFile.string(), 0, "not found: it says how to decompose the case (numberOfSubdomains, method)");
     const Dictionary dict = Dictionary::read(dictFile);
     const std::vector<std::string> methods = DecompositionMethod::Table::names();
-    std::vector<std::string> known{"FoamFile", "numberOfSubdomains", "method", "imbalanceTolerance", "weights"};
+    std::vector<std::string> known{"FoamFile", "numberOfSubdomains", "method", "imbalanceTolerance", "maxImbalance", "weights"};
     for (const std::string& m : methods) known.push_back(m + "Coeffs");
     dict.refuseMisspeltKeys(known);
 
@@ -27,6 +27,8 @@ DecompositionSettings DecompositionSettings::read(const std::filesystem::path& d
     s.method = DecompositionMethod::Table::New("decomposition method", dict, "method", coeffs ? *coeffs : empty);
     s.imbalanceTolerance = dict.getCheckedOrDefault<double>("imbalanceTolerance", s.imbalanceTolerance, [](double t) { return t >= 1; },
                                                             "a ratio of largest to mean subdomain weight >= 1");
+    s.maxImbalance = dict.getCheckedOrDefault<double>("maxImbalance", s.maxImbalance, [](double t) { return t >= 0; },
+                                                      "a fraction >= 0 by which the busiest process's work may exceed the mean");
     if (const Dictionary* w = dict.findDict("weights"))
     {
         for (const std::string& set : w->keys())

@@ -4,6 +4,7 @@
 //     method             rcb;             // rcb, rib or hsfc (Zoltan's geometric partitioners)
 //     rcbCoeffs          { rectilinearBlocks no; }
 //     imbalanceTolerance 1.05;            // largest subdomain weight / mean weight Zoltan accepts
+//     maxImbalance       0.1;             // a run in parallel repartitions above (1 + this) x mean work
 //     weights            { beads 1.5; }   // work per particle of a set, relative to water's
 // Every set of a time is cut by the same subdomains (water, walls and grains that interact stay
 // on one rank); the weights balance their work, not their counts. A set not named in `weights`
@@ -35,6 +36,9 @@ struct DecompositionSettings
     std::string methodName;
     std::shared_ptr<const DecompositionMethod> method;
     double imbalanceTolerance = 1.05;
+    // A run in parallel cuts its particles anew when the busiest process's work exceeds the mean
+    // by more than this fraction (checked every DemSolver::sortInterval steps).
+    double maxImbalance = 0.1;
     std::map<std::string, double> weights;  // by set name
     std::map<std::string, int> weightLines;
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iostream>
 #include <map>
 #include <numeric>
 
@@ -57,7 +58,7 @@ T allReduce(T v, MPI_Datatype type, MPI_Op op)
 
 template<int Dim>
 DistributedGrains<Dim>::DistributedGrains(const DecompositionSettings& settings, std::size_t owned, double weight)
-    : regions_(settings), weight_(weight), owned_(owned)
+    : regions_(settings), weight_(weight), maxImbalance_(settings.maxImbalance), owned_(owned)
 {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
@@ -82,12 +83,12 @@ void DistributedGrains<Dim>::remove(ParticleSet<Dim>& grains, const std::vector<
 
 template<int Dim>
 void DistributedGrains<Dim>::migrate(ParticleSet<Dim>& grains, std::vector<char>& stay, typename GrainPairs<Dim>::Saved& springs,
-                                     WallContactHistory<Dim>& walls)
+                                     WallContactHistory<Dim>& walls, const std::vector<double>* work)
 {
     dropGhosts(grains);
     stay.resize(owned_, 0);
     const auto& x = grains.position();
-    if (!regions_.partitioned()) regions_.partition(x, std::vector<double>(owned_, weight_));
+    partitionIfUnbalanced(x, work);
     std::vector<std::size_t> leaving;
     std::vector<int> to;
     std::vector<char> keep(owned_, 1);
@@ -117,6 +118,26 @@ void DistributedGrains<Dim>::migrate(ParticleSet<Dim>& grains, std::vector<char>
     stay.swap(stays);
     owned_ = grains.size();
     moveSprings(leavingIds, to, arrived, springs, walls);
+}
+
+template<int Dim>
+void DistributedGrains<Dim>::partitionIfUnbalanced(const std::vector<Vector<Dim>>& x, const std::vector<double>* work)
+{
+    if (!regions_.partitioned())
+    {
+        regions_.partition(x, std::vector<double>(owned_, weight_));
+        return;
+    }
+    if (!work) return;
+    const double mine = std::accumulate(work->begin(), work->begin() + long(owned_), 0.0);
+    const double busiest = max(mine), mean = sum(mine) / size_;
+    if (busiest <= (1 + maxImbalance_) * mean) return;
+    std::vector<double> weights(work->begin(), work->begin() + long(owned_));
+    for (double& w : weights) w *= weight_;
+    regions_.partition(x, weights);
+    ++repartitions_;
+    std::cout << "Repartitioned the grains: the busiest process had " << busiest / mean << " times the mean work (maxImbalance "
+              << maxImbalance_ << ")\n";
 }
 
 template<int Dim>

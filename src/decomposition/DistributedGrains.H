@@ -1,7 +1,8 @@
 #pragma once
 // The grains of a run across processes (isphDem -parallel): Zoltan's subdomains, one per
-// process, partitioned once from the grains of the start time with the weights of
-// system/decomposeParDict and kept; grains that leave their subdomain move to its owner at the
+// process, partitioned from the grains of the start time with the weights of
+// system/decomposeParDict, and again from their work (pairs) when it drifts out of balance
+// (maxImbalance); grains that leave their subdomain move to its owner at the
 // DEM's neighbour-list rebuilds with every field and their springs; each process receives as
 // ghosts the grains within `reach` (the DEM's pair reach, d_max (1 + neighbourSkin)) of its
 // subdomain, whose states are refreshed every sub-step along the exchange plan of the rebuild.
@@ -31,7 +32,8 @@ public:
     std::size_t owned() const override { return owned_; }
     int rank() const override { return rank_; }
     void migrate(ParticleSet<Dim>& grains, std::vector<char>& stay, typename GrainPairs<Dim>::Saved& springs,
-                 WallContactHistory<Dim>& walls) override;
+                 WallContactHistory<Dim>& walls, const std::vector<double>* work) override;
+    long repartitions() const { return repartitions_; }
     void remove(ParticleSet<Dim>& grains, const std::vector<char>& keep) override;
     void attachGhosts(ParticleSet<Dim>& grains) override;
     void updateGhosts(const std::vector<typename GrainHalo<Dim>::Array>& arrays) override;
@@ -50,13 +52,17 @@ public:
 
 private:
     void dropGhosts(ParticleSet<Dim>& grains) const;
+    // Cuts anew from the grains' positions and work when the busiest process has more than
+    // (1 + maxImbalance) times the mean (and at the first call, by the grains' weight).
+    void partitionIfUnbalanced(const std::vector<Vector<Dim>>& x, const std::vector<double>* work);
     // The springs of the grains that leave, to their new owners; the ones of the grains that
     // arrive replace what this process kept of them.
     void moveSprings(const std::vector<label>& leaving, const std::vector<int>& to, const std::vector<label>& arrived,
                      typename GrainPairs<Dim>::Saved& springs, WallContactHistory<Dim>& walls) const;
 
     ZoltanRegions<Dim> regions_;
-    double weight_;
+    double weight_, maxImbalance_;
+    long repartitions_ = 0;
     std::size_t owned_;
     int rank_ = 0, size_ = 1;
     double reach_ = 0;

@@ -10,6 +10,7 @@
 # - killed with SIGKILL and restarted from the processor directories, the run continues the
 #   uninterrupted one: the times before the kill bit for bit, the first one after to 1e-10 m
 #   (the restart partitions anew, so only round-off parts them: 1.4e-12 m measured after 10 ms);
+# - a settled pile repartitioned on the way keeps its springs (below);
 # - the master measures the function objects on all the grains: the serial run's fronts;
 # - a case decomposed for another number of processes, one not decomposed, and a time on some
 #   processors only are refused with what to do.
@@ -34,6 +35,8 @@ entry "$case/system/controlDict" startFrom latestTime
 run createParticles -case "$case"
 serial=$work/serial
 cp -r "$case" "$serial"
+entry "$serial/system/controlDict" endTime 0.2  # on to a settled pile (below)
+entry "$serial/system/controlDict" writeInterval 0.02
 run isphDem -case "$serial"
 mv "$work/log.isphDem" "$serial/log"
 
@@ -76,7 +79,9 @@ def rows(root, name):
 worst = 0
 for name in ('deposit', 'columnTop'):
     serial, parallel = rows(sys.argv[1], name), rows(sys.argv[2], name)
-    assert len(serial) == len(parallel) == 12, (name, len(serial), len(parallel))
+    serial = [row for row in serial if row[0] <= 0.06 + 1e-9]
+    parallel = [row for row in parallel if min(row[0] % 0.02, 0.02 - row[0] % 0.02) < 1e-9]
+    assert len(serial) == len(parallel) == 3, (name, len(serial), len(parallel))
     early = max(abs(a - b) for s, p in zip(serial, parallel) if s[0] <= 0.02 for a, b in zip(s, p))
     late = max(abs(a - b) for s, p in zip(serial, parallel) for a, b in zip(s, p))
     print(f"{name}: the front of -np 2 is {early:.2g} m from the serial run's to 20 ms, {late:.2g} m to 60 ms")
@@ -117,6 +122,26 @@ compare same "$work/np2/$restart/grains" "$killed/$restart/grains" || fail "the 
 continued=$(compare largest "$work/np2/$next/grains" "$killed/$next/grains")
 echo "restarted from $restart after SIGKILL: at $next s the grains are $continued m from the uninterrupted run's"
 "$python" -c "import sys; sys.exit(not $continued < 1e-10)" || fail "the restarted run parted from the uninterrupted one by $continued m (bound 1e-10)"
+
+# The settled pile at 0.2 s continued for 30 ms on 2 processes told to cut anew at every chance
+# (maxImbalance 0): the grains move to the new subdomains with their springs, which hold the pile
+# up by friction. Serial and parallel part by round-off only (2.8e-13 m measured at 30 ms); the
+# pile continued without its contact history moves 2e-4 m.
+pile=$work/pile
+mkdir -p "$pile" && cp -r "$serial/system" "$serial/constant" "$serial/0.2" "$pile/"
+entry "$pile/system/controlDict" endTime 0.23
+entry "$pile/system/controlDict" writeInterval 0.03
+cp -r "$pile" "$work/pileSerial"
+run isphDem -case "$work/pileSerial"
+printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod rcb;\nmaxImbalance 0;\n' \
+    > "$pile/system/decomposeParDict"
+run decomposePar -case "$pile"
+prun 2 "$pile" > "$pile/log" 2>&1 || { tail -20 "$pile/log"; fail "the settled pile on 2 processes"; }
+grep -q "^Repartitioned the grains" "$pile/log" || fail "maxImbalance 0 did not repartition: $(grep -c Time "$pile/log") steps"
+run reconstructPar -case "$pile" -latestTime
+held=$(compare largest "$work/pileSerial/0.23/grains" "$pile/0.23/grains")
+echo "the settled pile, repartitioned on 2 processes: $held m from the serial run's after 30 ms"
+"$python" -c "import sys; sys.exit(not $held < 1e-10)" || fail "the repartitioned pile parted from the serial one by $held m (bound 1e-10)"
 
 # Refused: another number of processes; a case not decomposed; -parallel without mpirun.
 refused() {  # refused LOG PATTERN WHAT: the run failed and said PATTERN

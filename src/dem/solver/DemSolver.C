@@ -221,7 +221,7 @@ void DemSolver<Dim>::rebuildPairs(bool sortFirst, const std::vector<char>* keep)
         else grains_.keep(*keep);
         lost_.assign(grains_.size(), 0);
     }
-    if (halo_) migrate(saved);
+    if (halo_) migrate(saved, sortFirst);
     if (sortFirst && grains_.size() > 1) sortGrainsByCell();
     if (halo_)
     {
@@ -254,11 +254,16 @@ void DemSolver<Dim>::sortGrainsByCell()
 }
 
 template<int Dim>
-void DemSolver<Dim>::migrate(typename GrainPairs<Dim>::Saved& springs)
+void DemSolver<Dim>::migrate(typename GrainPairs<Dim>::Saved& springs, bool balance)
 {
     // Lost grains stay with the process that logged them until the advance removes them.
     std::vector<char> stay(lost_.begin(), lost_.begin() + long(std::min(lost_.size(), nOwned())));
-    halo_->migrate(grains_, stay, springs, wallHistory_);
+    // A grain's work: its integration and its pairs (each evaluated where the grain is, ghosts' too).
+    // (Passed on every process alike: the halo's decision is a collective one.)
+    std::vector<double> work(nOwned(), 1.0);
+    if (pairs_.start.size() == grains_.size() + 1)  // (none before the first build)
+        for (std::size_t i = 0; i < nOwned(); ++i) work[i] += double(pairs_.start[i + 1] - pairs_.start[i]);
+    halo_->migrate(grains_, stay, springs, wallHistory_, balance ? &work : nullptr);
     lost_ = std::move(stay);
 }
 

@@ -107,7 +107,8 @@ private:
     // are sorted by cell, and the ghosts are attached.
     void rebuildPairs(bool sortFirst, const std::vector<char>* keep = nullptr);
     void sortGrainsByCell();
-    void migrate(typename GrainPairs<Dim>::Saved& springs);
+    // `balance`: with the work of each grain (1 + its pairs), so that the halo may cut anew.
+    void migrate(typename GrainPairs<Dim>::Saved& springs, bool balance);
     void refreshGhosts();
     void dropGhostWallContacts();
     // Over the processes with a halo, as is without.
