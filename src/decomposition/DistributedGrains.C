@@ -82,11 +82,11 @@ void DistributedGrains<Dim>::remove(ParticleSet<Dim>& grains, const std::vector<
 }
 
 template<int Dim>
-void DistributedGrains<Dim>::migrate(ParticleSet<Dim>& grains, std::vector<char>& stay, typename GrainPairs<Dim>::Saved& springs,
+void DistributedGrains<Dim>::migrate(ParticleSet<Dim>& grains, std::vector<char>& lost, typename GrainPairs<Dim>::Saved& springs,
                                      WallContactHistory<Dim>& walls, const std::vector<double>* work)
 {
     dropGhosts(grains);
-    stay.resize(owned_, 0);
+    lost.resize(owned_, 0);
     const auto& x = grains.position();
     partitionIfUnbalanced(x, work);
     std::vector<std::size_t> leaving;
@@ -94,28 +94,30 @@ void DistributedGrains<Dim>::migrate(ParticleSet<Dim>& grains, std::vector<char>
     std::vector<char> keep(owned_, 1);
     for (std::size_t i = 0; i < owned_; ++i)
     {
-        const int owner = stay[i] ? rank_ : regions_.owner(x[i]);
+        const int owner = regions_.owner(x[i]);
         if (owner == rank_) continue;
         leaving.push_back(i);
         to.push_back(owner);
         keep[i] = 0;
     }
     const ParticleRecords<Dim> records(grains);
-    std::vector<char> send, received;
+    std::vector<char> send, received, flags, flagsIn;
     records.pack(grains, leaving, send);
     ZoltanExchange plan(to, grainTag);
     plan.exchange(send, records.bytes(), received);
+    for (std::size_t i : leaving) flags.push_back(lost[i]);
+    plan.exchange(flags, 1, flagsIn);
     std::vector<label> leavingIds;
     for (std::size_t i : leaving) leavingIds.push_back(grains.id()[i]);
     grains.keep(keep);
-    std::vector<char> stays;
+    std::vector<char> flagged;
     for (std::size_t i = 0; i < owned_; ++i)
-        if (keep[i]) stays.push_back(stay[i]);
+        if (keep[i]) flagged.push_back(lost[i]);
     const std::size_t before = grains.size();
     records.append(grains, received.data(), plan.received());
     std::vector<label> arrived(grains.id().begin() + long(before), grains.id().end());
-    stays.resize(grains.size(), 0);
-    stay.swap(stays);
+    flagged.insert(flagged.end(), flagsIn.begin(), flagsIn.end());
+    lost.swap(flagged);
     owned_ = grains.size();
     moveSprings(leavingIds, to, arrived, springs, walls);
 }
@@ -292,14 +294,6 @@ ParticleSet<Dim> DistributedGrains<Dim>::gatherOnMaster(const ParticleSet<Dim>& 
     std::sort(byId.begin(), byId.end(), [&](std::size_t a, std::size_t b) { return all.id()[a] < all.id()[b]; });
     all.reorder(byId);
     return all;
-}
-
-template<int Dim>
-bool DistributedGrains<Dim>::fromMaster(bool value) const
-{
-    int v = value;
-    MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    return v != 0;
 }
 
 template class DistributedGrains<2>;

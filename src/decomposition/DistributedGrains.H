@@ -31,7 +31,7 @@ public:
 
     std::size_t owned() const override { return owned_; }
     int rank() const override { return rank_; }
-    void migrate(ParticleSet<Dim>& grains, std::vector<char>& stay, typename GrainPairs<Dim>::Saved& springs,
+    void migrate(ParticleSet<Dim>& grains, std::vector<char>& lost, typename GrainPairs<Dim>::Saved& springs,
                  WallContactHistory<Dim>& walls, const std::vector<double>* work) override;
     long repartitions() const { return repartitions_; }
     void remove(ParticleSet<Dim>& grains, const std::vector<char>& keep) override;
@@ -47,8 +47,6 @@ public:
     // Every process's own grains of `grains`, by id, on the master (empty on the others), for
     // what measures them all at once (the function objects).
     ParticleSet<Dim> gatherOnMaster(const ParticleSet<Dim>& grains) const;
-    // The master's `value` on every process.
-    bool fromMaster(bool value) const;
 
 private:
     void dropGhosts(ParticleSet<Dim>& grains) const;

@@ -71,9 +71,24 @@ void ParallelRun::reportPhases(std::ostream& os, const PhaseTimers& timers) cons
     os << std::defaultfloat;
 }
 
-void ParallelRun::abort(int code) const
+bool ParallelRun::fromMaster(bool value) const
+{
+    int v = value;
+    MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    return v != 0;
+}
+
+bool ParallelRun::anyProcess(bool value) const
+{
+    int in = value, out = 0;
+    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+    return out != 0;
+}
+
+void ParallelRun::abort(int code, bool everyProcess) const
 {
     std::cerr.flush();
+    if (everyProcess) MPI_Barrier(MPI_COMM_WORLD);
     MPI_Abort(MPI_COMM_WORLD, code);
     std::abort();
 }

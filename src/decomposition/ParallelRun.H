@@ -32,8 +32,13 @@ public:
     // The wall time of each phase on each process (the master's table shows one process): where
     // the processes wait for each other.
     void reportPhases(std::ostream& os, const class PhaseTimers& timers) const;
-    // After an error has been reported: stops every process with `code`.
-    [[noreturn]] void abort(int code) const;
+    // The master's `value` on every process; whether any process's `value` is true.
+    bool fromMaster(bool value) const;
+    bool anyProcess(bool value) const;
+    // After an error has been reported: stops every process with `code`. An error every process
+    // meets together (a non-finite state: each writes its offending particles first) waits for
+    // all of them; any other stops the others at once (they may be waiting for this one).
+    [[noreturn]] void abort(int code, bool everyProcess) const;
 
 private:
     int rank_ = 0, size_ = 1;

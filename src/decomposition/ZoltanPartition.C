@@ -130,6 +130,8 @@ void ZoltanRegions<Dim>::partition(const std::vector<Vector<Dim>>& x, const std:
     MPI_Exscan(&count, &before, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    // (Zoltan keeps the query functions' pointer to `points`, but only Zoltan_LB_Partition calls
+    // them: owner() and owners() read the kept cuts.)
     Points<Dim> points{x, w, rank == 0 ? 0 : before};
     zoltan_ = configure(points, settings_, MPI_COMM_WORLD);
     set(zoltan_.get(), "KEEP_CUTS", "1");  // the cuts answer owner() and owners() afterwards

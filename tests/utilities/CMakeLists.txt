@@ -52,4 +52,4 @@ add_test(NAME isphDemParallelMatchesSerial
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testParallelRun.sh ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tutorials/granularCollapse
                  $<TARGET_FILE:createParticles> $<TARGET_FILE:isphDem> $<TARGET_FILE:decomposePar>
                  $<TARGET_FILE:reconstructPar> $<TARGET_FILE:sphdemDictionary>)
-set_tests_properties(isphDemParallelMatchesSerial PROPERTIES LABELS utilities)
+set_tests_properties(isphDemParallelMatchesSerial PROPERTIES LABELS utilities TIMEOUT 600)  # (a deadlock fails, not hangs)

@@ -123,6 +123,22 @@ continued=$(compare largest "$work/np2/$next/grains" "$killed/$next/grains")
 echo "restarted from $restart after SIGKILL: at $next s the grains are $continued m from the uninterrupted run's"
 "$python" -c "import sys; sys.exit(not $continued < 1e-10)" || fail "the restarted run parted from the uninterrupted one by $continued m (bound 1e-10)"
 
+# SIGTERM to one process only (a signal reaches the processes in different steps): every process
+# writes the same time and stops, and the run continues from it.
+stopped=$work/stopped
+decompose "$stopped" 2 rcb
+prun 2 "$stopped" > "$stopped/log" 2>&1 &
+for _ in $(seq 1000); do [ -d "$stopped/processor1/0.01" ] && break; sleep 0.01; done
+launcher=$(pgrep -f -- "^mpirun .*-case $stopped -parallel" | head -1)
+kill -TERM "$(pgrep -P "$launcher" | tail -1)"
+wait
+last() { ls "$stopped/processor$1" | grep -E '^[0-9.]+$' | sort -g | tail -1; }
+[ "$(last 0)" = "$(last 1)" ] || fail "after SIGTERM to one process the processors end at $(last 0) and $(last 1)"
+[ "$(last 0)" != 0.06 ] || echo "warning: the run ended before the signal; the stop tests less"
+prun 2 "$stopped" > "$stopped/log.continued" 2>&1 || { tail -20 "$stopped/log.continued"; fail "continuing after SIGTERM"; }
+[ -d "$stopped/processor1/0.06" ] || fail "the run continued after SIGTERM did not reach 0.06"
+echo "SIGTERM to processor1 alone: both processors wrote their last time and stopped; the run continued"
+
 # The settled pile at 0.2 s continued for 30 ms on 2 processes told to cut anew at every chance
 # (maxImbalance 0): the grains move to the new subdomains with their springs, which hold the pile
 # up by friction. Serial and parallel part by round-off only (2.8e-13 m measured at 30 ms); the

@@ -359,7 +359,8 @@ void CoupledSolver<Dim>::step()
     advanceOneStep();
     if (threads_.record(omp_get_wtime() - start))
         std::cout << "Threads: " << threads_.chosen() << " from here on (a trial: " << threads_.lastTrial() << ")\n";
-    if (stopSignal_) time_.writeAndStop();
+    // (a signal may reach the processes of a run in parallel in different steps: all stop at the first)
+    if (parallel_ ? parallel_->anyProcess(stopSignal_ != 0) : stopSignal_ != 0) time_.writeAndStop();
     writeAndExecute();
 }
 
@@ -526,7 +527,7 @@ void CoupledSolver<Dim>::executeFunctionObjects()
 {
     // The master's objects decide (their runTime intervals advance on it alone). What they read
     // of the DEM that is a sum over processes is taken here, by every process.
-    if (!halo_->fromMaster(parallel_->master() && functions_->anyDue(state_))) return;
+    if (!parallel_->fromMaster(parallel_->master() && functions_->anyDue(state_))) return;
     const ParticleSet<Dim> all = halo_->gatherOnMaster(*grains_);
     const double rotational = dem_->rotationalEnergy();
     if (!parallel_->master()) return;

@@ -8,6 +8,7 @@
 #include "CoupledSolver.H"
 #include "ParallelRun.H"
 #include "error/FatalError.H"
+#include "error/NonFiniteState.H"
 #include "global/ArgList.H"
 #include "io/ParticleOutput.H"
 #include "profiling/PhaseTimers.H"
@@ -61,7 +62,11 @@ int main(int argc, char** argv)
         const auto start = std::chrono::steady_clock::now();
         PhaseTimers timers;
         Time time(args.caseDir(), parallel ? parallel->processorDir() : std::filesystem::path());
-        if (parallel) parallel->checkSameStart(time.value(), time.timeName());
+        if (parallel)
+        {
+            parallel->checkSameStart(time.value(), time.timeName());
+            time.setMasterDecides([&parallel](bool mine) { return parallel->fromMaster(mine); });
+        }
         std::cout << "Create time\n\nStarting from time " << time.timeName() << "\n\n";
         if (timeDirectoryDimension(time.timePath()) == 2) CoupledSolver<2>(args, time, timers, stopSignal, parallel.get()).run();
         else CoupledSolver<3>(args, time, timers, stopSignal, parallel.get()).run();
@@ -73,7 +78,7 @@ int main(int argc, char** argv)
     catch (const std::exception& e)
     {
         const int code = reportFatalError(e);
-        if (parallel) parallel->abort(code);
+        if (parallel) parallel->abort(code, dynamic_cast<const NonFiniteState*>(&e) != nullptr);
         return code;
     }
 }

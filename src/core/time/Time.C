@@ -183,7 +183,9 @@ bool Time::readIfModified()
     if (!runTimeModifiable_) return false;
     std::error_code ec;
     const auto stamp = fs::last_write_time(controlDictPath_, ec);
-    if (ec || stamp == controlDictTime_) return false;
+    bool modified = !ec && stamp != controlDictTime_;
+    if (masterDecides_) modified = masterDecides_(modified);
+    if (!modified) return false;
     controlDictTime_ = stamp;
     // A broken edit may fail half-way through the settings: all of them are then restored.
     const Time previous = *this;
@@ -264,6 +266,7 @@ void Time::advance()
                 writeTime_ = true;
                 writeTimeIndex_ = index;
             }
+            if (masterDecides_) writeTime_ = masterDecides_(writeTime_);
             break;
         }
     }

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <limits>
 #include <string>
@@ -96,6 +97,11 @@ public:
     // Re-reads the controlDict if it changed on disk (runTimeModifiable); returns whether it did.
     bool readIfModified();
 
+    // A run in parallel: what each process would decide from the disk or its own clock (an
+    // edited controlDict, a write by clockTime or cpuTime) is the master's decision, `decide(mine)`
+    // on every process, so that all take the same steps and write the same times.
+    void setMasterDecides(std::function<bool(bool)> decide) { masterDecides_ = std::move(decide); }
+
 private:
     void readSettings(const Dictionary& dict);
     void adjustToWriteTimes();
@@ -128,6 +134,7 @@ private:
     bool writeTime_ = false, scheduledWrite_ = false, stopRequested_ = false;
     double untrimmedDeltaT_ = 0;  // the last step before its trim to a write time or endTime
     std::deque<std::string> writtenTimes_;
+    std::function<bool(bool)> masterDecides_;
 
     std::chrono::steady_clock::time_point clockStart_;
     std::clock_t cpuStart_;

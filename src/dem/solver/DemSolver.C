@@ -256,15 +256,15 @@ void DemSolver<Dim>::sortGrainsByCell()
 template<int Dim>
 void DemSolver<Dim>::migrate(typename GrainPairs<Dim>::Saved& springs, bool balance)
 {
-    // Lost grains stay with the process that logged them until the advance removes them.
-    std::vector<char> stay(lost_.begin(), lost_.begin() + long(std::min(lost_.size(), nOwned())));
+    // Lost grains move too, flagged (logged once, where they were lost; removed where they are).
+    std::vector<char> lost(lost_.begin(), lost_.begin() + long(std::min(lost_.size(), nOwned())));
     // A grain's work: its integration and its pairs (each evaluated where the grain is, ghosts' too).
     // (Passed on every process alike: the halo's decision is a collective one.)
     std::vector<double> work(nOwned(), 1.0);
     if (pairs_.start.size() == grains_.size() + 1)  // (none before the first build)
         for (std::size_t i = 0; i < nOwned(); ++i) work[i] += double(pairs_.start[i + 1] - pairs_.start[i]);
-    halo_->migrate(grains_, stay, springs, wallHistory_, balance ? &work : nullptr);
-    lost_ = std::move(stay);
+    halo_->migrate(grains_, lost, springs, wallHistory_, balance ? &work : nullptr);
+    lost_ = std::move(lost);
 }
 
 template<int Dim>
@@ -430,9 +430,14 @@ void DemSolver<Dim>::dropGhostWallContacts()
 template<int Dim>
 void DemSolver<Dim>::evaluateForces(double h, const GrainLoads<Dim>* loads)
 {
-    timers_.time(tContacts_, [&] { predictVelocities(h, loads); });
-    if (halo_) timers_.time(tExchange_, [&] { refreshGhosts(); });
+    if (halo_)
+    {
+        // The pair forces read the other grain's predicted velocity: the ghosts' come from their owners.
+        timers_.time(tContacts_, [&] { predictVelocities(h, loads); });
+        timers_.time(tExchange_, [&] { refreshGhosts(); });
+    }
     const PhaseTimers::Scope s(timers_, tContacts_);
+    if (!halo_) predictVelocities(h, loads);
     withContactLaws(settings_.model, [&](auto laws)
     {
         using L = decltype(laws);

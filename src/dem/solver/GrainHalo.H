@@ -26,11 +26,11 @@ public:
     virtual int rank() const = 0;
 
     // Drops the ghosts, then sends the grains outside this subdomain to their owners with their
-    // springs (merged into the receivers' `springs` and `walls`); grains flagged in `stay`
-    // (lost grains waiting to be removed) keep their owner. Every process calls it together.
+    // springs (merged into the receivers' `springs` and `walls`) and their flag in `lost` (grains
+    // that left the bounds, logged and waiting to be removed). Every process calls it together.
     // With `work` (per own grain), the subdomains are cut anew first if the processes' work has
     // drifted out of balance.
-    virtual void migrate(ParticleSet<Dim>& grains, std::vector<char>& stay, typename GrainPairs<Dim>::Saved& springs,
+    virtual void migrate(ParticleSet<Dim>& grains, std::vector<char>& lost, typename GrainPairs<Dim>::Saved& springs,
                          WallContactHistory<Dim>& walls, const std::vector<double>* work) = 0;
     // Drops the ghosts and the grains of this process whose flag in `keep` is 0.
     virtual void remove(ParticleSet<Dim>& grains, const std::vector<char>& keep) = 0;
