@@ -69,3 +69,26 @@ TEST(ContactHistoryFile, damagedIdsAreRefused)
         EXPECT_NE(e.find("contactHistory"), std::string::npos) << e;
     }
 }
+
+// Across processes a seam pair is evaluated on both of its processes, whose memory orders differ:
+// with ids the pair's first grain is the lower id on both, so both compute the same bits, and
+// save() leaves out the pairs of two ghosts (indices at or above the process's own grains).
+TEST(GrainPairs, pairsByIdPutTheLowerIdFirstAndSaveOnlyThoseWithAnOwnGrain)
+{
+    const std::vector<double> r(3, 0.001);
+    const std::vector<label> ids{9, 5, 7};
+    const std::vector<Vector<2>> x{Vector<2>(0, 0), Vector<2>(0.0019, 0), Vector<2>(0.0038, 0)};
+    GrainPairs<2> pairs;
+    pairs.rebuild(x, r, 1e-4, &ids);
+    ASSERT_EQ(pairs.size(), 2u);  // 9-5 and 5-7 (9 and 7 are too far apart)
+    for (std::size_t c = 0; c < pairs.size(); ++c) EXPECT_LT(ids[pairs.first[c]], ids[pairs.second[c]]);
+    // Each grain's list still names every pair it is in, with its side.
+    EXPECT_EQ(pairs.start[2] - pairs.start[1], 2u) << "grain 5 is in both pairs";
+    pairs.spring.assign(2, Vector<2>(0, 1e-6));
+    EXPECT_EQ(pairs.save(ids).keys.size(), 2u);
+    // Grain 9 alone is this process's: the ghost pair 5-7 is not saved.
+    const auto own = pairs.save(ids, 1);
+    ASSERT_EQ(own.keys.size(), 1u);
+    EXPECT_EQ(own.keys[0], GrainPairs<2>::key(5, 9));
+    EXPECT_EQ(own.springs[0], Vector<2>(0, 1e-6)) << "first is grain 5, the lower id: its spring as saved";
+}

@@ -4,3 +4,4 @@ sphdem_test(testParticleIO SOURCES testParticleIO.C DEPENDS particles LABELS par
 target_compile_definitions(testParticleIO PRIVATE SPHDEM_READ_VTP_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/readVtp.py")
 sphdem_test(testShapes SOURCES testShapes.C DEPENDS particles VTK::FiltersSources LABELS particles)
 sphdem_test(testParticleGenerator SOURCES testParticleGenerator.C DEPENDS particles LABELS particles)
+sphdem_test(testParticleRecords SOURCES testParticleRecords.C DEPENDS particles LABELS particles)
