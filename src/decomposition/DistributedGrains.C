@@ -254,9 +254,9 @@ long DistributedGrains<Dim>::sum(long v) const
 }
 
 template<int Dim>
-bool DistributedGrains<Dim>::any(bool v) const
+unsigned DistributedGrains<Dim>::anyOf(unsigned bits) const
 {
-    return allReduce(int(v), MPI_INT, MPI_LOR) != 0;
+    return allReduce(bits, MPI_UNSIGNED, MPI_BOR);
 }
 
 template<int Dim>

@@ -42,7 +42,7 @@ public:
     double max(double v) const override;
     double sum(double v) const override;
     long sum(long v) const override;
-    bool any(bool v) const override;
+    unsigned anyOf(unsigned bits) const override;
     std::vector<std::string> gatherOnMaster(const std::vector<std::string>& lines) const override;
     // Every process's own grains of `grains`, by id, on the master (empty on the others), for
     // what measures them all at once (the function objects).

@@ -523,7 +523,7 @@ void DemSolver<Dim>::kick(double h, GrainLoads<Dim>* loads)
 }
 
 template<int Dim>
-bool DemSolver<Dim>::drift(double h)
+unsigned DemSolver<Dim>::drift(double h)
 {
     auto& x = grains_.position();
     const auto& v = grains_.template field<Vector<Dim>>("U");
@@ -541,28 +541,37 @@ bool DemSolver<Dim>::drift(double h)
         if (!std::isfinite(move2)) ++nonFinite;
     }
     maxHalfSpeed_ = std::sqrt(maxSpeed2);
-    const bool bad = nonFinite > 0 || !std::isfinite(maxMove2);
-    if (halo_ ? halo_->any(bad) : bad)  // every process stops, the one with the bad grains saying which
+    // (across processes the caller stops them all together if one has bad grains)
+    if (nonFinite > 0 || !std::isfinite(maxMove2))
     {
-        // The grains that went bad are put back where the last neighbour-list build saw them
-        // (finite, within the skin of where they were), for the error snapshot.
-        std::string ids;
-        std::vector<std::size_t> bad;
-        for (std::size_t i = 0; i < n; ++i)
-            if (!std::isfinite((x[i] - origin[i]).squaredNorm()))
-            {
-                if (ids.size() < 200) ids += " " + std::to_string(grains_.id()[i]);
-                bad.push_back(i);
-                x[i] = origin[i];
-            }
-        throw NonFiniteState("DEM: " + std::to_string(bad.size()) + " grain position(s) of set '" + grains_.name()
-                             + "' became NaN or infinite (or moved by more than 1e150 m) at t = " + str(time_) + " (grain ids" + ids
-                             + "): the contact parameters or loads are unstable", grains_.name(), bad);
+        if (!halo_) stopOnNonFinite();
+        return wentNonFinite;
     }
     if (settings_.bounded) findLostGrains();
     // Rebuild when a grain may have moved into a pair not listed (half the skin each way).
-    const bool rebuild = 4 * maxMove2 > skin_ * skin_;
-    return halo_ ? halo_->any(rebuild) : rebuild;
+    return 4 * maxMove2 > skin_ * skin_ ? needsRebuild : 0u;
+}
+
+template<int Dim>
+void DemSolver<Dim>::stopOnNonFinite()
+{
+    // The grains that went bad are put back where the last neighbour-list build saw them (finite,
+    // within the skin of where they were), for the error snapshot; every process stops, the one
+    // with the bad grains saying which.
+    auto& x = grains_.position();
+    const auto& origin = grains_.template field<Vector<Dim>>("verletOrigin");
+    std::string ids;
+    std::vector<std::size_t> bad;
+    for (std::size_t i = 0; i < nOwned(); ++i)
+        if (!std::isfinite((x[i] - origin[i]).squaredNorm()))
+        {
+            if (ids.size() < 200) ids += " " + std::to_string(grains_.id()[i]);
+            bad.push_back(i);
+            x[i] = origin[i];
+        }
+    throw NonFiniteState("DEM: " + std::to_string(bad.size()) + " grain position(s) of set '" + grains_.name()
+                         + "' became NaN or infinite (or moved by more than 1e150 m) at t = " + str(time_) + " (grain ids" + ids
+                         + "): the contact parameters or loads are unstable", grains_.name(), bad);
 }
 
 template<int Dim>
@@ -652,13 +661,19 @@ void DemSolver<Dim>::advance(double dt, GrainLoads<Dim>* loads)
     wallLoadSteps_ = 0;
     for (long s = 0; s < n; ++s)
     {
-        bool rebuild;
+        unsigned flags;
         {
             const PhaseTimers::Scope t(timers_, tIntegrate_);
             kick(h / 2, loads);
-            rebuild = drift(h);
+            flags = drift(h);
         }
-        if (rebuild) rebuildPairs(false);
+        if (halo_)
+        {
+            const PhaseTimers::Scope t(timers_, tExchange_);  // (where a process waits for the others)
+            flags = halo_->anyOf(flags);
+            if (flags & wentNonFinite) stopOnNonFinite();
+        }
+        if (flags & needsRebuild) rebuildPairs(false);
         time_ = t0 + double(s + 1) * h;
         evaluateForces(h, loads);
         const PhaseTimers::Scope t(timers_, tIntegrate_);

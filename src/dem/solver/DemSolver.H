@@ -121,7 +121,10 @@ private:
     // Contact force + gravity + the external load of grain i (not the drag).
     Vector<Dim> appliedForce(const Vector<Dim>& contact, double mass, std::size_t i, const GrainLoads<Dim>* loads) const;
     void kick(double h, GrainLoads<Dim>* loads);
-    bool drift(double h);  // true: the neighbour list needs a rebuild
+    // What a drift found on this process (across processes, OR-ed by the caller).
+    enum DriftFlags : unsigned { needsRebuild = 1, wentNonFinite = 2 };
+    unsigned drift(double h);
+    [[noreturn]] void stopOnNonFinite();
     void findLostGrains();
     bool isFixed(std::size_t i) const { return !fixed_.empty() && fixed_[i]; }
     // m_i m_j / (m_i + m_j), or the moving grain's mass against a fixed one (of either).

@@ -51,7 +51,9 @@ public:
     virtual double max(double v) const = 0;
     virtual double sum(double v) const = 0;
     virtual long sum(long v) const = 0;
-    virtual bool any(bool v) const = 0;
+    // The bits set on any process (one reduction for several flags).
+    virtual unsigned anyOf(unsigned bits) const = 0;
+    bool any(bool v) const { return anyOf(v ? 1u : 0u) != 0; }
     // Every process's lines, in rank order, on the master (empty on the others).
     virtual std::vector<std::string> gatherOnMaster(const std::vector<std::string>& lines) const = 0;
 };
