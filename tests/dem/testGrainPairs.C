@@ -91,4 +91,8 @@ TEST(GrainPairs, pairsByIdPutTheLowerIdFirstAndSaveOnlyThoseWithAnOwnGrain)
     ASSERT_EQ(own.keys.size(), 1u);
     EXPECT_EQ(own.keys[0], GrainPairs<2>::key(5, 9));
     EXPECT_EQ(own.springs[0], Vector<2>(0, 1e-6)) << "first is grain 5, the lower id: its spring as saved";
+    // Built for a process that owns grain 9 alone, the two ghosts' pair is not listed at all.
+    pairs.rebuild(x, r, 1e-4, &ids, 1);
+    ASSERT_EQ(pairs.size(), 1u);
+    EXPECT_EQ(GrainPairs<2>::key(ids[pairs.first[0]], ids[pairs.second[0]]), GrainPairs<2>::key(5, 9));
 }

@@ -235,7 +235,8 @@ void DemSolver<Dim>::rebuildPairs(bool sortFirst, const std::vector<char>* keep)
         updateDerived();
     }
     auto& x = grains_.position();
-    pairs_.rebuild(x, radius_, skin_, halo_ ? &grains_.id() : nullptr);
+    if (halo_) pairs_.rebuild(x, radius_, skin_, &grains_.id(), nOwned());
+    else pairs_.rebuild(x, radius_, skin_);
     pairs_.restore(saved, grains_.id());
     grains_.template field<Vector<Dim>>("verletOrigin") = x;
 }

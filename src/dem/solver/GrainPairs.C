@@ -62,7 +62,7 @@ void GrainPairs<Dim>::restore(const Saved& saved, const std::vector<label>& ids)
 
 template<int Dim>
 void GrainPairs<Dim>::rebuild(const std::vector<Vector<Dim>>& x, const std::vector<double>& r,
-                              double skin, const std::vector<label>* ids)
+                              double skin, const std::vector<label>* ids, std::size_t owned)
 {
     const std::size_t n = x.size();
     first.clear();
@@ -77,7 +77,7 @@ void GrainPairs<Dim>::rebuild(const std::vector<Vector<Dim>>& x, const std::vect
             for (std::size_t k = pairs_.begin(i); k < pairs_.end(i); ++k)
             {
                 const unsigned j = pairs_.neighbours[k];
-                if (j <= i) continue;
+                if (j <= i || i >= owned) continue;  // (j > i >= owned: two ghosts)
                 const double reach = r[i] + r[j] + skin;
                 if ((x[i] - x[j]).squaredNorm() < reach * reach)
                 {

@@ -37,9 +37,10 @@ struct GrainPairs
     // Rebuilds from positions x and radii r with the given skin; the springs start at zero and
     // are carried over by save() before (and before any reordering of the grains) and restore() after.
     // With `ids`, each pair's first grain is the one of lower id, so that two processes that
-    // both hold a pair evaluate it with the same operands in the same order (the same bits).
+    // both hold a pair evaluate it with the same operands in the same order (the same bits);
+    // pairs of two grains at or above `owned` (two ghosts, whose forces are their owners') are left out.
     void rebuild(const std::vector<Vector<Dim>>& x, const std::vector<double>& r, double skin,
-                 const std::vector<label>* ids = nullptr);
+                 const std::vector<label>* ids = nullptr, std::size_t owned = std::size_t(-1));
 
     // Springs of touching pairs, keyed by ids (for restarts and rebuilds). A pair's spring is
     // the slip of `first` against `second` and changes sign with their order; saved, it is the
