@@ -86,6 +86,14 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
         throw FatalError(dict.file(), dict.find("deltaT")->line, dict.where("deltaT") + ": " + str(settings_.fixedDeltaT)
                          + " s exceeds the stable step " + str(rollingLimit_) + " s of the viscous rolling resistance");
 
+    buildFirstPairs(historyDir, haveOrigin && restarted);
+    if (!restarted) evaluateForces(0, nullptr);
+    lost_.assign(grains_.size(), 0);
+}
+
+template<int Dim>
+void DemSolver<Dim>::buildFirstPairs(const fs::path& historyDir, bool lastBuildKnown)
+{
     // The contact history is read while the grains are in their written order, which turns the
     // springs of an older file (see ContactHistoryFile), and restored once the pairs are built.
     const fs::path historyFile = historyDir.empty() ? fs::path() : historyDir / "contactHistory";
@@ -104,7 +112,7 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
         startSprings_ = adoptHistory(history);
         rebuildPairs(true);
     }
-    else if (haveOrigin && restarted)
+    else if (lastBuildKnown)
     {
         const PhaseTimers::Scope s(timers_, tSearch_);
         pairs_.rebuild(origin, radius_, skin_);
@@ -115,8 +123,6 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
         rebuildPairs(true);
         pairs_.restore(adoptHistory(history), grains_.id());
     }
-    if (!restarted) evaluateForces(0, nullptr);
-    lost_.assign(grains_.size(), 0);
 }
 
 template<int Dim>

@@ -107,6 +107,9 @@ private:
     // are sorted by cell, and the ghosts are attached.
     void rebuildPairs(bool sortFirst, const std::vector<char>* keep = nullptr);
     void sortGrainsByCell();
+    // The neighbour list of the start with the springs of the start time's contactHistory (in
+    // `historyDir`, if any); `lastBuildKnown`: a restart that has the positions of the last build.
+    void buildFirstPairs(const std::filesystem::path& historyDir, bool lastBuildKnown);
     // `balance`: with the work of each grain (1 + its pairs), so that the halo may cut anew.
     void migrate(typename GrainPairs<Dim>::Saved& springs, bool balance);
     void refreshGhosts();
