@@ -9,7 +9,7 @@
 # Prints figures, never asserts: wall time per step (median), the speed-up of processes over
 # threads, and from the last parallel run its ghosts, the largest against the mean grains of a
 # process, every process's phase times, and the memory of each process (its largest resident
-# set, and that per grain it holds). Runs unchanged on a larger machine.
+# set; per grain, from the difference between the two cases). Runs unchanged on a larger machine.
 # Usage: tests/benchmarks/scaling.sh [repeats] [P...]     (defaults: 3 repeats, P = 2)
 set -eu
 project=$(cd "$(dirname "$0")/../.." && pwd)
@@ -63,7 +63,7 @@ runProcesses() {  # runProcesses CASE P: P processes of one thread
     for f in "$work/run"/rss.*; do echo "$(basename "$f" | cut -d. -f2) $(tail -1 "$f")"; done | sort -n > "$work/rss"
 }
 
-report() {  # report NAME CASE P
+report() {  # report NAME CASE P small|large
     local threads=() processes=() k
     for k in $(seq "$repeats"); do
         runThreads "$2" "$3"
@@ -81,14 +81,24 @@ report() {  # report NAME CASE P
     sed -n '/^Wall time per phase per process/,/^$/p' "$work/log.processes" | sed 's/^/   /'
     local grains
     grains=$(grep -m1 "^DEM: .* grains" "$work/log.processes" | awk '{print $2}')
-    while read -r rank kb; do
-        echo "   processor$rank: $((kb / 1024)) MB resident, $(awk -v k="$kb" -v n="$grains" -v p="$3" 'BEGIN{printf "%.0f", 1024 * k / (n / p)}') bytes per grain it owns"
-    done < "$work/rss"
+    while read -r rank kb; do echo "   processor$rank: $((kb / 1024)) MB resident"; done < "$work/rss"
+    # For the memory a grain costs: the largest process's resident set against its grains.
+    echo "$(sort -k2 -n "$work/rss" | tail -1 | awk '{print $2}') $(awk -v n="$grains" -v p="$3" 'BEGIN{printf "%.0f", n / p}')" > "$work/memory.$4"
+}
+
+# What a grain costs in memory: the largest resident set of the two cases' processes against the
+# grains a process holds (the program's own memory, libraries and all, cancels).
+perGrain() {
+    read -r small grainsSmall < "$work/memory.small"
+    read -r large grainsLarge < "$work/memory.large"
+    echo "   memory per grain, P = $1: $(awk -v a="$small" -v b="$large" -v m="$grainsSmall" -v n="$grainsLarge" \
+        'BEGIN{printf "%.0f", 1024 * (b - a) / (n - m)}') bytes ($((small / 1024)) MB for $grainsSmall grains a process, $((large / 1024)) MB for $grainsLarge)"
 }
 
 makeCase "$work/collapse" 0.35
 makeCase "$work/wide" 0.05 0.4 0.46
 for p in "${counts[@]}"; do
-    report "granular collapse (2100 grains) to 0.35 s" "$work/collapse" "$p"
-    report "wide column (about 17000 grains) to 0.05 s" "$work/wide" "$p"
+    report "granular collapse (2100 grains) to 0.35 s" "$work/collapse" "$p" small
+    report "wide column (about 17000 grains) to 0.05 s" "$work/wide" "$p" large
+    perGrain "$p"
 done

@@ -77,7 +77,12 @@ public:
         const auto& values = static_cast<const ParticleField<T>&>(tail).data_;
         data_.insert(data_.end(), values.begin(), values.end());
     }
-    std::unique_ptr<ParticleFieldBase> clone() const override { return std::make_unique<ParticleField<T>>(*this); }
+    std::unique_ptr<ParticleFieldBase> clone() const override
+    {
+        auto copy = std::make_unique<ParticleField<T>>(name(), 0, initial_);
+        copy->data_ = data_;  // (not the reordering's scratch: a copy for a write would double its memory)
+        return copy;
+    }
     std::size_t valueBytes() const override { return sizeof(T); }
     void copyValue(std::size_t i, char* out) const override { std::memcpy(out, &data_[i], sizeof(T)); }
     void appendValue(const char* in) override
