@@ -173,7 +173,8 @@ void DemSolver<Dim>::computeContactTime()
     rollingLimit_ = 1e300;
     const auto& m = grains_.template field<scalar>("mass");
     double mMin = 1e300, rMin = 1e300;
-    for (std::size_t i = 0; i < nOwned(); ++i) mMin = std::min(mMin, double(m[i])), rMin = std::min(rMin, radius_[i]);
+    const std::size_t owned = nOwned();
+    for (std::size_t i = 0; i < owned; ++i) mMin = std::min(mMin, double(m[i])), rMin = std::min(rMin, radius_[i]);
     if (halo_) mMin = halo_->min(mMin), rMin = halo_->min(rMin);
     if (mMin == 1e300) return;  // no grains
     const double iMin = settings_.inertiaFactor * mMin * rMin * rMin;
@@ -267,9 +268,10 @@ void DemSolver<Dim>::migrate(typename GrainPairs<Dim>::Saved& springs, bool bala
     std::vector<char> lost(lost_.begin(), lost_.begin() + long(std::min(lost_.size(), nOwned())));
     // A grain's work: its integration and its pairs (each evaluated where the grain is, ghosts' too).
     // (Passed on every process alike: the halo's decision is a collective one.)
-    std::vector<double> work(nOwned(), 1.0);
+    const std::size_t owned = nOwned();
+    std::vector<double> work(owned, 1.0);
     if (pairs_.start.size() == grains_.size() + 1)  // (none before the first build)
-        for (std::size_t i = 0; i < nOwned(); ++i) work[i] += double(pairs_.start[i + 1] - pairs_.start[i]);
+        for (std::size_t i = 0; i < owned; ++i) work[i] += double(pairs_.start[i + 1] - pairs_.start[i]);
     halo_->migrate(grains_, lost, springs, wallHistory_, balance ? &work : nullptr);
     lost_ = std::move(lost);
 }
@@ -423,9 +425,10 @@ template<int Dim>
 void DemSolver<Dim>::dropGhostWallContacts()
 {
     // A ghost's wall contacts are its owner's.
+    const std::size_t owned = nOwned();
     std::size_t kept = 0;
     for (std::size_t c = 0; c < wallContacts_.size(); ++c)
-        if (wallContacts_[c].grain < nOwned())
+        if (wallContacts_[c].grain < owned)
         {
             wallContacts_[kept] = wallContacts_[c];
             wallOfContact_[kept++] = wallOfContact_[c];
@@ -569,7 +572,8 @@ void DemSolver<Dim>::stopOnNonFinite()
     const auto& origin = grains_.template field<Vector<Dim>>("verletOrigin");
     std::string ids;
     std::vector<std::size_t> bad;
-    for (std::size_t i = 0; i < nOwned(); ++i)
+    const std::size_t owned = nOwned();
+    for (std::size_t i = 0; i < owned; ++i)
         if (!std::isfinite((x[i] - origin[i]).squaredNorm()))
         {
             if (ids.size() < 200) ids += " " + std::to_string(grains_.id()[i]);
@@ -586,7 +590,8 @@ void DemSolver<Dim>::findLostGrains()
 {
     const auto& x = grains_.position();
     const auto& v = grains_.template field<Vector<Dim>>("U");
-    for (std::size_t i = 0; i < nOwned(); ++i)
+    const std::size_t owned = nOwned();
+    for (std::size_t i = 0; i < owned; ++i)
     {
         if (lost_[i]) continue;
         if ((x[i].array() >= settings_.boundsMin.array()).all() && (x[i].array() <= settings_.boundsMax.array()).all()) continue;
@@ -723,7 +728,8 @@ std::size_t DemSolver<Dim>::nGrainContacts() const
 {
     // A pair with a ghost is counted by the process of its lower-id grain (its `first`).
     std::size_t n = 0;
-    for (std::size_t c = 0; c < pairs_.size(); ++c) n += pairs_.touching[c] && pairs_.first[c] < nOwned();
+    const std::size_t owned = nOwned();
+    for (std::size_t c = 0; c < pairs_.size(); ++c) n += pairs_.touching[c] && pairs_.first[c] < owned;
     return std::size_t(globalSum(double(n)));
 }
 
@@ -747,7 +753,8 @@ double DemSolver<Dim>::maxSpeed() const
 {
     const auto& v = grains_.template field<Vector<Dim>>("U");
     double s = 0;
-    for (std::size_t i = 0; i < nOwned(); ++i) s = std::max(s, v[i].norm());
+    const std::size_t owned = nOwned();
+    for (std::size_t i = 0; i < owned; ++i) s = std::max(s, v[i].norm());
     return globalMax(s);
 }
 
@@ -757,7 +764,8 @@ double DemSolver<Dim>::translationalEnergy() const
     const auto& v = grains_.template field<Vector<Dim>>("U");
     const auto& m = grains_.template field<scalar>("mass");
     double e = 0;
-    for (std::size_t i = 0; i < nOwned(); ++i) e += 0.5 * m[i] * v[i].squaredNorm();
+    const std::size_t owned = nOwned();
+    for (std::size_t i = 0; i < owned; ++i) e += 0.5 * m[i] * v[i].squaredNorm();
     return globalSum(e);
 }
 
@@ -766,7 +774,8 @@ double DemSolver<Dim>::rotationalEnergy() const
 {
     const auto& w = grains_.template field<Spin<Dim>>("omega");
     double e = 0;
-    for (std::size_t i = 0; i < nOwned(); ++i) e += 0.5 * inertia_[i] * spinNorm(w[i]) * spinNorm(w[i]);
+    const std::size_t owned = nOwned();
+    for (std::size_t i = 0; i < owned; ++i) e += 0.5 * inertia_[i] * spinNorm(w[i]) * spinNorm(w[i]);
     return globalSum(e);
 }
 
@@ -776,7 +785,8 @@ double DemSolver<Dim>::potentialEnergy() const
     const auto& x = grains_.position();
     const auto& m = grains_.template field<scalar>("mass");
     double e = 0;
-    for (std::size_t i = 0; i < nOwned(); ++i) e -= m[i] * gravity_.dot(x[i]);
+    const std::size_t owned = nOwned();
+    for (std::size_t i = 0; i < owned; ++i) e -= m[i] * gravity_.dot(x[i]);
     return globalSum(e);
 }
 
