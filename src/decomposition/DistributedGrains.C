@@ -254,6 +254,12 @@ long DistributedGrains<Dim>::sum(long v) const
 }
 
 template<int Dim>
+void DistributedGrains<Dim>::sum(std::vector<long>& values) const
+{
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+}
+
+template<int Dim>
 unsigned DistributedGrains<Dim>::anyOf(unsigned bits) const
 {
     return allReduce(bits, MPI_UNSIGNED, MPI_BOR);

@@ -7,3 +7,4 @@ sphdem_test(testRunTimeSelection SOURCES testRunTimeSelection.C DEPENDS core LAB
 sphdem_test(testFoamDictionaryAgreement SOURCES testFoamDictionaryAgreement.C DEPENDS core LABELS "core;openfoam")
 sphdem_test(testConcurrentUnionFind SOURCES testConcurrentUnionFind.C DEPENDS core LABELS core)
 sphdem_test(testThreadTuner SOURCES testThreadTuner.C DEPENDS core LABELS core)
+sphdem_test(testOrderFreeSum SOURCES testOrderFreeSum.C DEPENDS core LABELS core)

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 using namespace sphdem;
@@ -95,4 +96,37 @@ TEST(GrainPairs, pairsByIdPutTheLowerIdFirstAndSaveOnlyThoseWithAnOwnGrain)
     pairs.rebuild(x, r, 1e-4, &ids, 1);
     ASSERT_EQ(pairs.size(), 1u);
     EXPECT_EQ(GrainPairs<2>::key(ids[pairs.first[0]], ids[pairs.second[0]]), GrainPairs<2>::key(5, 9));
+}
+
+// A grain's force is the sum over its entries in their order; in the order of the partners' ids
+// it is the same sum, to the bit, however the grains are indexed (a sort by cell, a restart, the
+// subdomains of a run across processes). A row of grains whose ids run against their positions,
+// so that the cell search meets the partners in another order than their ids.
+TEST(GrainPairs, eachGrainListsItsPairsInTheOrderOfItsPartnersIds)
+{
+    const int n = 12;
+    std::vector<Vector<2>> x;
+    std::vector<label> ids;
+    for (int i = 0; i < n; ++i)
+    {
+        x.emplace_back(0.0009 * (i % 4), 0.0009 * (i / 4));  // a 4 x 3 block, each grain touching up to 8
+        ids.push_back(label((7 * i + 5) % n));  // a permutation of 0 .. 11
+    }
+    const std::vector<double> r(n, 0.0006);
+    GrainPairs<2> pairs;
+    pairs.rebuild(x, r, 1e-4, &ids);
+    std::size_t listed = 0;
+    for (int g = 0; g < n; ++g)
+    {
+        std::vector<label> partners;
+        for (std::size_t k = pairs.start[g]; k < pairs.start[g + 1]; ++k)
+        {
+            const std::size_t c = pairs.entries[k] / 2;
+            partners.push_back(ids[pairs.entries[k] % 2 == 0 ? pairs.second[c] : pairs.first[c]]);
+        }
+        EXPECT_TRUE(std::is_sorted(partners.begin(), partners.end())) << "grain id " << ids[g];
+        listed += partners.size();
+    }
+    EXPECT_EQ(listed, 2 * pairs.size());
+    EXPECT_GE(pairs.size(), 20u) << "the block's neighbours, diagonals included, are listed";
 }

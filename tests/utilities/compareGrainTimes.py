@@ -1,6 +1,8 @@
-"""compareGrainTimes.py same|largest <setDirA> <setDirB>: two ascii grain sets of one case, by id.
-same:    exit 0 if every field of B is A's reordered by id, line for line (bit for bit).
-largest: print the largest difference of a grain's position coordinate (1 if the ids differ)."""
+"""compareGrainTimes.py same|sameState|largest <setDirA> <setDirB>: two ascii grain sets of one case, by id.
+same:      exit 0 if every field of B is A's reordered by id, line for line (bit for bit).
+sameState: the same for the grains' state, without verletOrigin (where the neighbour list was
+           last built: a run across processes builds it anew when it restarts).
+largest:   print the largest difference of a grain's position coordinate (1 if the ids differ)."""
 import os
 import re
 import sys
@@ -17,7 +19,10 @@ def ids(d):
     return [int(x) for x in body(os.path.join(d, 'id')).split()]
 
 
-def same(a, b, fields=('position', 'U', 'omega', 'd', 'mass', 'force', 'torque', 'verletOrigin')):
+STATE = ('position', 'U', 'omega', 'd', 'mass', 'force', 'torque')
+
+
+def same(a, b, fields=STATE + ('verletOrigin',)):
     order = sorted(range(len(ids(a))), key=lambda i: ids(a)[i])
     for f in fields:
         la = [line for line in body(os.path.join(a, f)).split('\n') if line.strip()]
@@ -36,4 +41,4 @@ def largest(a, b):
     print(max(abs(x - y) for i in pa for x, y in zip(pa[i], pb[i])) if pa.keys() == pb.keys() else 1)
 
 
-{'same': same, 'largest': largest}[sys.argv[1]](sys.argv[2], sys.argv[3])
+{'same': same, 'sameState': lambda a, b: same(a, b, STATE), 'largest': largest}[sys.argv[1]](sys.argv[2], sys.argv[3])

@@ -5,10 +5,10 @@
 # - every grain lands in exactly one subdomain, and -particleDist shows which in a file that
 #   ParaView's reader opens; the ghosts are counted within the grains' reach d_max (1 + 0.1);
 # - a decomposed case is not decomposed again without -force;
-# - the merged time is the written one (by id), and a run continued from it follows the run
-#   continued from the original to round-off (1e-10 m after 10 ms; 1.2e-13 measured), where
-#   losing the contact history moves the grains by 6e-5 m (the control that shows the comparison
-#   can fail);
+# - the merged time is the written one (by id), and a run continued from it is the run continued
+#   from the original bit for bit (its grains come in id order instead of by cell, and the DEM's
+#   forces do not depend on the order), where losing the contact history moves the grains by
+#   6e-5 m (the control that shows the comparison can fail);
 # - bad input is refused with the case untouched.
 set -u
 python=$1 tutorial=$2
@@ -84,8 +84,8 @@ continueFrom withoutHistory "$case/0.02" drop
 largest() { compare largest "$work/fromOriginal/0.03/grains" "$work/$1/0.03/grains"; }
 merged=$(largest fromMerged) dropped=$(largest withoutHistory)
 echo "continued 10 ms: from the merged time $merged m, without its contact history $dropped m"
-"$python" -c "import sys; sys.exit(not ($merged < 1e-10 and $dropped > 1e-8))" \
-    || fail "from the merged time the grains moved $merged m from the original's run (bound 1e-10), without history $dropped m (should exceed 1e-8)"
+"$python" -c "import sys; sys.exit(not ($merged == 0 and $dropped > 1e-8))" \
+    || fail "from the merged time the grains moved $merged m from the original's run (expected: bit for bit), without history $dropped m (should exceed 1e-8)"
 
 # Bad input: an unknown method lists the valid ones; a damaged contact history stops -force with
 # the old subdomains kept; a missing subdomain time is named; nothing written.

@@ -1,17 +1,20 @@
 #!/bin/bash
 # isphDem -parallel on a short granular collapse (2100 grains settling onto the floor), decomposed
 # into 2 (rcb) and 4 (hsfc, oversubscribed on 2 cores), against the serial run:
-# - the same grain and wall contact counts at every step, the same grains;
-# - every grain where the serial run has it to 1e-8 m after 20 ms. The processes sum each grain's
-#   pair forces in another order, so the runs part by round-off (1e-17 m at 10 ms), which the
-#   grains' impacts on the floor amplify a thousandfold every 5 ms (5.6e-11 m measured at 20 ms,
-#   the same at 2 and 4 processes); a lost spring or a missing ghost moves grains by 1e-5 m;
+# - the same grain and wall contact counts at every step, and every grain bit for bit the serial
+#   run's at every write (20 ms at 4 processes, 55 ms at 2). Each grain sums its pair forces in the
+#   order of its partners' ids and the stiffness comes from an order-free sum of the masses, so
+#   nothing depends on how the grains are split or ordered; without that the runs part by
+#   round-off (1e-17 m at 10 ms), which the grains' impacts amplify a thousandfold every 5 ms
+#   (5.6e-11 m at 20 ms, 5.3e-4 m at 60 ms, measured before). The serial run writes at the same
+#   times: adjustableRunTime shortens the step that lands on a write, so other write times
+#   give other steps and other bits;
 # - the .pvtp of a time joins the processes' pieces into all the grains for VTK's reader;
 # - killed with SIGKILL and restarted from the processor directories, the run continues the
-#   uninterrupted one: the times before the kill bit for bit, the first one after to 1e-10 m
-#   (the restart partitions anew, so only round-off parts them: 1.4e-12 m measured after 10 ms);
-# - a settled pile repartitioned on the way keeps its springs (below);
-# - the master measures the function objects on all the grains: the serial run's fronts;
+#   uninterrupted one bit for bit (its neighbour lists are built anew at the restart, which
+#   changes when they are rebuilt but not the forces);
+# - a settled pile repartitioned on the way keeps its springs: the serial run's bit for bit (below);
+# - the master measures the function objects on all the grains: the serial run's fronts exactly;
 # - a case decomposed for another number of processes, one not decomposed, and a time on some
 #   processors only are refused with what to do.
 set -u
@@ -36,7 +39,7 @@ run createParticles -case "$case"
 serial=$work/serial
 cp -r "$case" "$serial"
 entry "$serial/system/controlDict" endTime 0.2  # on to a settled pile (below)
-entry "$serial/system/controlDict" writeInterval 0.02
+entry "$serial/system/controlDict" writeInterval 0.005  # (the parallel runs' write times)
 run isphDem -case "$serial"
 mv "$work/log.isphDem" "$serial/log"
 
@@ -50,16 +53,17 @@ for setup in "2 rcb" "4 hsfc"; do
     set -- $setup
     dir=$work/np$1
     decompose "$dir" "$1" "$2"
-    [ "$1" = 4 ] && entry "$dir/system/controlDict" endTime 0.02
+    # (past 20 ms: the last step of a run is cut to land on endTime, which the serial run's is not)
+    [ "$1" = 4 ] && entry "$dir/system/controlDict" endTime 0.025
     prun "$1" "$dir" > "$dir/log" 2>&1 || { tail -20 "$dir/log"; fail "mpirun -np $1 isphDem -parallel"; }
     grep -q "^nProcs : $1 " "$dir/log" || fail "the log does not say it runs on $1 processes"
     grep -q "^    phase .*processor$(($1 - 1))$" "$dir/log" || fail "-np $1: no wall time per phase per process in the log"
     [ "$(contacts "$dir/log")" = "$(contacts "$serial/log")" ] \
         || fail "-np $1: the contact counts differ from the serial run's: $(diff <(contacts "$serial/log") <(contacts "$dir/log") | head -4)"
     run reconstructPar -case "$dir" -time 0.02
-    moved=$(compare largest "$serial/0.02/grains" "$dir/0.02/grains")
-    echo "-np $1 ($2): the grains at 20 ms are $moved m from the serial run's"
-    "$python" -c "import sys; sys.exit(not $moved < 1e-8)" || fail "-np $1: the grains moved $moved m from the serial run's (bound 1e-8)"
+    compare same "$serial/0.02/grains" "$dir/0.02/grains" \
+        || fail "-np $1: at 20 ms the grains are up to $(compare largest "$serial/0.02/grains" "$dir/0.02/grains") m from the serial run's (expected: bit for bit)"
+    echo "-np $1 ($2): the grains at 20 ms are the serial run's bit for bit"
     "$python" - "$dir/VTK/grains_20.pvtp" <<'PY' || fail "-np $1: VTK/grains_20.pvtp does not join all the grains"
 import sys, vtk
 from vtk.util.numpy_support import vtk_to_numpy
@@ -71,7 +75,7 @@ sys.exit(ids != list(range(2100)))
 PY
 done
 # The function objects (the tutorial's fronts), measured by the master on all the grains: the
-# serial run's fronts to 1e-8 m over the first 20 ms, as the grains.
+# serial run's fronts exactly, as the grains.
 "$python" - "$serial/postProcessing" "$work/np2/postProcessing" <<'PY' || fail "-np 2: the function objects' fronts are not the serial run's"
 import sys
 def rows(root, name):
@@ -80,18 +84,19 @@ worst = 0
 for name in ('deposit', 'columnTop'):
     serial, parallel = rows(sys.argv[1], name), rows(sys.argv[2], name)
     serial = [row for row in serial if row[0] <= 0.06 + 1e-9]
-    parallel = [row for row in parallel if min(row[0] % 0.02, 0.02 - row[0] % 0.02) < 1e-9]
-    assert len(serial) == len(parallel) == 3, (name, len(serial), len(parallel))
-    early = max(abs(a - b) for s, p in zip(serial, parallel) if s[0] <= 0.02 for a, b in zip(s, p))
-    late = max(abs(a - b) for s, p in zip(serial, parallel) for a, b in zip(s, p))
-    print(f"{name}: the front of -np 2 is {early:.2g} m from the serial run's to 20 ms, {late:.2g} m to 60 ms")
-    worst = max(worst, early)
-sys.exit(worst > 1e-8)
+    assert len(serial) == len(parallel) == 12, (name, len(serial), len(parallel))  # (every 5 ms)
+    worst = max(worst, max(abs(a - b) for s, p in zip(serial, parallel) for a, b in zip(s, p)))
+print(f"the fronts of -np 2 are {worst:.2g} m from the serial run's to 60 ms")
+sys.exit(worst > 0)
 PY
-for t in 0.04 0.06; do  # how the difference grows (reported, not bounded: the grains' motion is chaotic)
+# Later, where an order of summation left in the code would show (chaos amplifies it); before the
+# last step, which is cut to land on endTime.
+for t in 0.04 0.055; do
     run reconstructPar -case "$work/np2" -time $t
-    echo "-np 2: at $t s the grains are up to $(compare largest "$serial/$t/grains" "$work/np2/$t/grains") m from the serial run's"
+    compare same "$serial/$t/grains" "$work/np2/$t/grains" \
+        || fail "-np 2: at $t s the grains are up to $(compare largest "$serial/$t/grains" "$work/np2/$t/grains") m from the serial run's"
 done
+echo "-np 2: the grains at 40 and 55 ms are the serial run's bit for bit"
 
 # Killed with SIGKILL once 20 ms are written, then restarted (startFrom latestTime) from the
 # latest time all processors have (a later one the kill left on some only is removed, as the
@@ -119,9 +124,9 @@ next=$("$python" -c "print(round($restart + 0.005, 6))")
 run reconstructPar -case "$killed" -time "$restart,$next"
 run reconstructPar -case "$work/np2" -time "$restart,$next"
 compare same "$work/np2/$restart/grains" "$killed/$restart/grains" || fail "the killed run's $restart is not the uninterrupted one's"
-continued=$(compare largest "$work/np2/$next/grains" "$killed/$next/grains")
-echo "restarted from $restart after SIGKILL: at $next s the grains are $continued m from the uninterrupted run's"
-"$python" -c "import sys; sys.exit(not $continued < 1e-10)" || fail "the restarted run parted from the uninterrupted one by $continued m (bound 1e-10)"
+compare sameState "$work/np2/$next/grains" "$killed/$next/grains" \
+    || fail "the restarted run parted from the uninterrupted one by $(compare largest "$work/np2/$next/grains" "$killed/$next/grains") m at $next s"
+echo "restarted from $restart after SIGKILL: at $next s the grains are the uninterrupted run's bit for bit"
 
 # SIGTERM to one process only (a signal reaches the processes in different steps): every process
 # writes the same time and stops, and the run continues from it.
@@ -141,8 +146,8 @@ echo "SIGTERM to processor1 alone: both processors wrote their last time and sto
 
 # The settled pile at 0.2 s continued for 30 ms on 2 processes told to cut anew at every chance
 # (maxImbalance 0): the grains move to the new subdomains with their springs, which hold the pile
-# up by friction. Serial and parallel part by round-off only (2.8e-13 m measured at 30 ms); the
-# pile continued without its contact history moves 2e-4 m.
+# up by friction: the serial continuation bit for bit (the pile continued without its contact
+# history moves 2e-4 m).
 pile=$work/pile
 mkdir -p "$pile" && cp -r "$serial/system" "$serial/constant" "$serial/0.2" "$pile/"
 entry "$pile/system/controlDict" endTime 0.23
@@ -155,9 +160,9 @@ run decomposePar -case "$pile"
 prun 2 "$pile" > "$pile/log" 2>&1 || { tail -20 "$pile/log"; fail "the settled pile on 2 processes"; }
 grep -q "^Repartitioned the grains" "$pile/log" || fail "maxImbalance 0 did not repartition: $(grep -c Time "$pile/log") steps"
 run reconstructPar -case "$pile" -latestTime
-held=$(compare largest "$work/pileSerial/0.23/grains" "$pile/0.23/grains")
-echo "the settled pile, repartitioned on 2 processes: $held m from the serial run's after 30 ms"
-"$python" -c "import sys; sys.exit(not $held < 1e-10)" || fail "the repartitioned pile parted from the serial one by $held m (bound 1e-10)"
+compare sameState "$work/pileSerial/0.23/grains" "$pile/0.23/grains" \
+    || fail "the repartitioned pile parted from the serial one by $(compare largest "$work/pileSerial/0.23/grains" "$pile/0.23/grains") m"
+echo "the settled pile, repartitioned on 2 processes: the serial run's bit for bit after 30 ms"
 
 # Refused: another number of processes; a case not decomposed; -parallel without mpirun.
 refused() {  # refused LOG PATTERN WHAT: the run failed and said PATTERN

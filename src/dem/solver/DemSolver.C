@@ -6,6 +6,7 @@
 #include "error/NonFiniteState.H"
 #include "fileOps/fileOps.H"
 #include "parallel/WaitPolicy.H"
+#include "primitives/OrderFreeSum.H"
 #include "runTimeSelection/RunTimeSelection.H"
 
 #include <algorithm>
@@ -53,14 +54,15 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
     updateDerived();
 
     const Dictionary& dict = settings_.dict;
-    // The mean mass sets the stiffness from a collision time. Summed in sorted order, so that it
-    // does not depend on the grains' order in memory (a restart reads them sorted by cell, and a
-    // stiffness one bit off makes the continued run drift from the uninterrupted one). Across
-    // processes the sums of their sorted masses are added, which may differ by round-off.
-    std::vector<double> mass = grains_.template field<scalar>("mass");
-    std::sort(mass.begin(), mass.end());
-    const double count = globalSum(double(mass.size()));
-    const double meanMass = count == 0 ? 1 : globalSum(std::accumulate(mass.begin(), mass.end(), 0.0)) / count;
+    // The mean mass sets the stiffness from a collision time. Its sum must not depend on the
+    // grains' order in memory nor on their processes (a restart reads them sorted by cell, a
+    // run across processes splits them, and a stiffness one bit off makes a run drift from the
+    // serial or uninterrupted one).
+    OrderFreeSum massSum;
+    for (std::size_t i = 0; i < nOwned(); ++i) massSum.add(grains_.template field<scalar>("mass")[i]);
+    if (halo_) halo_->sum(massSum.parts());
+    const double count = globalSum(double(nOwned()));
+    const double meanMass = count == 0 ? 1 : massSum.value() / count;
     grainGrain_ = InteractionProperties::read(dict.subDict("grainGrain"), settings_.model, meanMass / 2, false);
     if (const Dictionary* w = dict.findDict("walls"))
         for (const Entry& e : w->entries())
@@ -115,7 +117,7 @@ void DemSolver<Dim>::buildFirstPairs(const fs::path& historyDir, bool lastBuildK
     else if (lastBuildKnown)
     {
         const PhaseTimers::Scope s(timers_, tSearch_);
-        pairs_.rebuild(origin, radius_, skin_);
+        pairs_.rebuild(origin, radius_, skin_, &grains_.id());
         pairs_.restore(adoptHistory(history), grains_.id());
     }
     else
@@ -242,8 +244,7 @@ void DemSolver<Dim>::rebuildPairs(bool sortFirst, const std::vector<char>* keep)
         updateDerived();
     }
     auto& x = grains_.position();
-    if (halo_) pairs_.rebuild(x, radius_, skin_, &grains_.id(), nOwned());
-    else pairs_.rebuild(x, radius_, skin_);
+    pairs_.rebuild(x, radius_, skin_, &grains_.id(), nOwned());
     pairs_.restore(saved, grains_.id());
     grains_.template field<Vector<Dim>>("verletOrigin") = x;
 }

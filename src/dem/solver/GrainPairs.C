@@ -103,6 +103,25 @@ void GrainPairs<Dim>::rebuild(const std::vector<Vector<Dim>>& x, const std::vect
         entries[fill[first[c]]++] = 2 * c;
         entries[fill[second[c]]++] = 2 * c + 1;
     }
+    if (ids) sortEntriesByPartnerId(*ids);
+}
+
+template<int Dim>
+void GrainPairs<Dim>::sortEntriesByPartnerId(const std::vector<label>& ids)
+{
+    // A grain's force is the sum of its pair forces in the order of its entries. In the order of
+    // the partners' ids it is the same sum, to the bit, whatever the grains' indices: after a sort
+    // by cell, a restart or a decomposition into subdomains, and in a serial run.
+    const auto partnerId = [&](std::size_t e) { return ids[e % 2 == 0 ? second[e / 2] : first[e / 2]]; };
+    const std::size_t n = start.size() - 1;
+    #pragma omp parallel for schedule(static) if (n > 16384)
+    for (std::size_t g = 0; g < n; ++g)
+    {
+        const auto begin = entries.begin() + long(start[g]), end = entries.begin() + long(start[g + 1]);
+        // (a grain has a few tens of pairs at most: an insertion sort)
+        for (auto k = begin + 1; k < end; ++k)
+            for (auto j = k; j > begin && partnerId(*(j - 1)) > partnerId(*j); --j) std::iter_swap(j - 1, j);
+    }
 }
 
 template Domain<2> enclosingDomain<2>(const std::vector<Vector<2>>&, double);

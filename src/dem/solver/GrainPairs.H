@@ -37,7 +37,9 @@ struct GrainPairs
     // Rebuilds from positions x and radii r with the given skin; the springs start at zero and
     // are carried over by save() before (and before any reordering of the grains) and restore() after.
     // With `ids`, each pair's first grain is the one of lower id, so that two processes that
-    // both hold a pair evaluate it with the same operands in the same order (the same bits);
+    // both hold a pair evaluate it with the same operands in the same order (the same bits), and
+    // each grain's entries are in the order of its partners' ids, so that its force sums the
+    // same numbers in the same order however the grains are indexed or distributed;
     // pairs of two grains at or above `owned` (two ghosts, whose forces are their owners') are left out.
     void rebuild(const std::vector<Vector<Dim>>& x, const std::vector<double>& r, double skin,
                  const std::vector<label>* ids = nullptr, std::size_t owned = std::size_t(-1));
@@ -58,6 +60,8 @@ struct GrainPairs
     static std::uint64_t key(label a, label b);
 
 private:
+    void sortEntriesByPartnerId(const std::vector<label>& ids);
+
     CellList<Dim> cells_;
     PairList pairs_;
 };
