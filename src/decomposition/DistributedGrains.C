@@ -1,4 +1,5 @@
 #include "DistributedGrains.H"
+#include "MpiReductions.H"
 #include "particleSet/ParticleRecords.H"
 
 #include <mpi.h>
@@ -43,14 +44,6 @@ std::vector<T> exchangeItems(const std::vector<T>& items, const std::vector<int>
     plan.exchange(send, sizeof(T), received);
     std::vector<T> out(plan.received());
     if (!out.empty()) std::memcpy(static_cast<void*>(out.data()), received.data(), received.size());
-    return out;
-}
-
-template<class T>
-T allReduce(T v, MPI_Datatype type, MPI_Op op)
-{
-    T out = v;
-    MPI_Allreduce(&v, &out, 1, type, op, MPI_COMM_WORLD);
     return out;
 }
 
@@ -137,7 +130,6 @@ void DistributedGrains<Dim>::partitionIfUnbalanced(const std::vector<Vector<Dim>
     std::vector<double> weights(work->begin(), work->begin() + long(owned_));
     for (double& w : weights) w *= weight_;
     regions_.partition(x, weights);
-    ++repartitions_;
     std::cout << "Repartitioned the grains: the busiest process had " << busiest / mean << " times the mean work (maxImbalance "
               << maxImbalance_ << ")\n";
 }

@@ -27,13 +27,11 @@ public:
     void setReach(double reach) { reach_ = reach; }
     double reach() const { return reach_; }
     std::size_t ghosts() const { return ghosts_; }
-    std::size_t ghostsSent() const { return sources_.size(); }
 
     std::size_t owned() const override { return owned_; }
     int rank() const override { return rank_; }
     void migrate(ParticleSet<Dim>& grains, std::vector<char>& lost, typename GrainPairs<Dim>::Saved& springs,
                  WallContactHistory<Dim>& walls, const std::vector<double>* work) override;
-    long repartitions() const { return repartitions_; }
     void remove(ParticleSet<Dim>& grains, const std::vector<char>& keep) override;
     void attachGhosts(ParticleSet<Dim>& grains) override;
     void updateGhosts(const std::vector<typename GrainHalo<Dim>::Array>& arrays) override;
@@ -61,7 +59,6 @@ private:
 
     ZoltanRegions<Dim> regions_;
     double weight_, maxImbalance_;
-    long repartitions_ = 0;
     std::size_t owned_;
     int rank_ = 0, size_ = 1;
     double reach_ = 0;

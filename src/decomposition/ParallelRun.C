@@ -1,5 +1,6 @@
 #include "ParallelRun.H"
 #include "CaseDecomposition.H"
+#include "MpiReductions.H"
 #include "error/FatalError.H"
 #include "parallel/MpiSingleton.H"
 #include "profiling/PhaseTimers.H"
@@ -42,9 +43,7 @@ void ParallelRun::describe(std::ostream& os) const
 
 void ParallelRun::checkSameStart(double time, const std::string& timeName) const
 {
-    double earliest = time, latest = time;
-    MPI_Allreduce(&time, &earliest, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
-    MPI_Allreduce(&time, &latest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    const double earliest = allReduce(time, MPI_DOUBLE, MPI_MIN), latest = allReduce(time, MPI_DOUBLE, MPI_MAX);
     if (earliest == latest) return;
     throw FatalError((processorDir_ / timeName).string(), 0, "processor" + std::to_string(rank_) + " starts from time " + timeName
                                                                + ", but not every processor does (from " + std::to_string(earliest)
@@ -80,9 +79,7 @@ bool ParallelRun::fromMaster(bool value) const
 
 bool ParallelRun::anyProcess(bool value) const
 {
-    int in = value, out = 0;
-    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
-    return out != 0;
+    return allReduce(int(value), MPI_INT, MPI_LOR) != 0;
 }
 
 void ParallelRun::abort(int code, bool everyProcess) const
