@@ -1,7 +1,10 @@
 // DEM throughput: a dense bed of grains (square or cubic lattice at spacing d, diameters up to
 // 0.1% larger, so every neighbour touches) in a box under gravity, linear contacts with friction. Prints grain-steps
 // and contact-steps per second (sub-steps of t_c / 50) for a grain count and dimension; run
-// under OMP_NUM_THREADS=1 and 2 by tests/benchmarks/Allrun.
+// under OMP_NUM_THREADS=1 and 2 by tests/benchmarks/Allrun. An optional third argument spaces
+// the lattice at that many d: at 1.05 the same neighbours are listed (within the skin of 0.1 d)
+// but none touches, so the two runs' difference is the cost of a contact beyond a listed pair
+// (what the work measure of a run across processes weighs).
 
 #include "profiling/PhaseTimers.H"
 #include "solver/DemSolver.H"
@@ -20,7 +23,7 @@
 using namespace sphdem;
 
 template<int Dim>
-void run(long n)
+void run(long n, double spacing)
 {
     const double d = 2.7e-3;
     const long side = std::lround(std::pow(double(n), 1.0 / Dim));
@@ -37,14 +40,14 @@ void run(long n)
         long rest = i;
         for (int k = 0; k < Dim; ++k)
         {
-            grains.position()[std::size_t(i)][k] = (double(rest % side) + 0.5) * d;
+            grains.position()[std::size_t(i)][k] = (double(rest % side) + 0.5) * spacing * d;
             rest /= side;
         }
         D[std::size_t(i)] = size(rng);
         M[std::size_t(i)] = 2500 * M_PI / 6 * std::pow(D[std::size_t(i)], 3);
         U[std::size_t(i)].setZero();
     }
-    const double L = double(side) * d;
+    const double L = double(side) * spacing * d;
     std::string box = Dim == 2 ? "min (0 0); max (" + std::to_string(L) + " 1);"
                                : "min (0 0 0); max (" + std::to_string(L) + " " + std::to_string(L) + " 1);";
     const std::string text = "contactModel { normal linear; tangential linear; rolling none; }\n"
@@ -74,9 +77,9 @@ void run(long n)
 #ifdef _OPENMP
     threads = omp_get_max_threads();
 #endif
-    std::printf("DEM %dD %8ld grains  %5.2f contacts/grain  %d thread(s): %6.2f M grain-steps/s  %6.2f M contact-steps/s"
+    std::printf("DEM %dD %8ld grains  %5.2f contacts/grain  %5.2f pairs/grain  %d thread(s): %6.2f M grain-steps/s  %6.2f M contact-steps/s"
                 "  (contacts %.0f%%, search %.0f%%, integration %.0f%%)\n",
-                Dim, count, contacts / double(count), threads, double(count) * double(steps) / seconds / 1e6,
+                Dim, count, contacts / double(count), double(dem.nPairs()) / double(count), threads, double(count) * double(steps) / seconds / 1e6,
                 contacts * double(steps) / seconds / 1e6, 100 * (timers.seconds("DEM contacts") - c0) / seconds,
                 100 * (timers.seconds("DEM neighbour search") - s0) / seconds,
                 100 * (timers.seconds("DEM integration") - i0) / seconds);
@@ -84,13 +87,14 @@ void run(long n)
 
 int main(int argc, char** argv)
 {
-    if (argc != 3)
+    if (argc != 3 && argc != 4)
     {
-        std::fprintf(stderr, "usage: benchmarkDem <2|3> <grain count>\n");
+        std::fprintf(stderr, "usage: benchmarkDem <2|3> <grain count> [lattice spacing / d, default 1]\n");
         return 1;
     }
     const long n = std::atol(argv[2]);
-    if (std::atoi(argv[1]) == 2) run<2>(n);
-    else run<3>(n);
+    const double spacing = argc == 4 ? std::atof(argv[3]) : 1.0;
+    if (std::atoi(argv[1]) == 2) run<2>(n, spacing);
+    else run<3>(n, spacing);
     return 0;
 }

@@ -83,6 +83,7 @@ public:
     double lastSubStep() const { return lastH_; }
     std::size_t nGrainContacts() const;
     std::size_t nWallContacts() const;
+    std::size_t nPairs() const { return pairs_.size(); }  // the neighbour list's candidate pairs (this process's)
     double maxOverlapRatio() const;  // largest overlap / diameter
     double maxSpeed() const;
     double translationalEnergy() const;
@@ -139,6 +140,7 @@ private:
     ParticleSet<Dim>& grains_;
     GrainHalo<Dim>* halo_;
     typename GrainPairs<Dim>::Saved startSprings_;  // a run across processes: the read history, until the first build
+    double balancedAt_ = 0;  // the time spent on contacts and integration at the last balance
     DemSettings<Dim> settings_;
     Vector<Dim> gravity_;
     std::filesystem::path caseDir_;
