@@ -3,6 +3,7 @@
 #include "MpiReductions.H"
 #include "error/FatalError.H"
 #include "parallel/MpiSingleton.H"
+#include "primitives/NumberText.H"
 #include "profiling/PhaseTimers.H"
 
 #include <mpi.h>
@@ -46,10 +47,11 @@ void ParallelRun::checkSameStart(double time, const std::string& timeName) const
     const double earliest = allReduce(time, MPI_DOUBLE, MPI_MIN), latest = allReduce(time, MPI_DOUBLE, MPI_MAX);
     if (earliest == latest) return;
     throw FatalError((processorDir_ / timeName).string(), 0, "processor" + std::to_string(rank_) + " starts from time " + timeName
-                                                               + ", but not every processor does (from " + std::to_string(earliest)
-                                                               + " to " + std::to_string(latest) + " s): a run stopped while writing "
+                                                               + ", but not every processor does (from " + numberText(earliest)
+                                                               + " to " + numberText(latest) + " s): a run stopped while writing "
                                                                "leaves its last time on some processors only; remove that time from "
-                                                               "the processors that have it, or start from an earlier time they all have");
+                                                               "the processors that have it (sphdemListTimes -processor -time "
+                                                               + numberText(latest) + " -rm), or start from an earlier time they all have");
 }
 
 void ParallelRun::reportPhases(std::ostream& os, const PhaseTimers& timers) const

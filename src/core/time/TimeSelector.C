@@ -65,21 +65,27 @@ bool inRange(double t, const Range& r)
     return t >= r.first - slack(r.first) && t <= r.second + slack(r.second);
 }
 
-}  // namespace
+using TimeList = std::vector<std::pair<double, std::string>>;
 
-std::vector<std::pair<double, std::string>> select(const ArgList& args, bool zeroOptional)
+void warnIfNotReconstructed(const std::filesystem::path& caseDir, const TimeList& caseTimes)
 {
-    return select(args, args.caseDir(), zeroOptional);
+    const std::filesystem::path first = caseDir / "processor0";
+    if (!std::filesystem::is_directory(first)) return;
+    TimeList missing;
+    for (const auto& t : Time::timeDirectories(first))
+        if (std::none_of(caseTimes.begin(), caseTimes.end(), [&](const auto& c) { return c.second == t.second; })) missing.push_back(t);
+    if (missing.empty()) return;
+    warning(caseDir.string() + " is decomposed, and processor0 holds " + std::to_string(missing.size()) + " time(s) the case does not ("
+            + missing.front().second + (missing.size() > 1 ? " to " + missing.back().second : "")
+            + "): run reconstructPar to have them here (sphdemListTimes -processor lists them)");
 }
 
-std::vector<std::pair<double, std::string>> select(const ArgList& args, const std::filesystem::path& directory,
-                                                   bool zeroOptional)
+TimeList selectAmong(const ArgList& args, TimeList all, const std::string& where, bool zeroOptional)
 {
-    auto all = Time::timeDirectories(directory);
     if (zeroOptional && !args.found("withZero"))
         all.erase(std::remove_if(all.begin(), all.end(), [](const auto& t) { return t.first == 0; }), all.end());
     if (all.empty())
-        throw FatalError(directory.string(), 0,
+        throw FatalError(where, 0,
                          zeroOptional && !args.found("withZero") ? "the case has no time directory but 0 (-withZero lists it)"
                                                                  : "the case has no time directory");
     if (args.found("latestTime")) return {all.back()};
@@ -88,8 +94,35 @@ std::vector<std::pair<double, std::string>> select(const ArgList& args, const st
     std::vector<std::pair<double, std::string>> chosen;
     for (const auto& t : all)
         if (std::any_of(wanted.begin(), wanted.end(), [&](const Range& r) { return inRange(t.first, r); })) chosen.push_back(t);
-    if (chosen.empty()) throw FatalError("-time '" + args.option("time") + "': no time directory of " + directory.string() + " matches");
+    if (chosen.empty()) throw FatalError("-time '" + args.option("time") + "': no time directory of " + where + " matches");
     return chosen;
+}
+
+}  // namespace
+
+TimeList select(const ArgList& args, bool zeroOptional)
+{
+    const TimeList all = Time::timeDirectories(args.caseDir());
+    warnIfNotReconstructed(args.caseDir(), all);
+    return selectAmong(args, all, args.caseDir().string(), zeroOptional);
+}
+
+TimeList select(const ArgList& args, const std::filesystem::path& directory, bool zeroOptional)
+{
+    return selectAmong(args, Time::timeDirectories(directory), directory.string(), zeroOptional);
+}
+
+TimeList select(const ArgList& args, const std::vector<std::filesystem::path>& directories, bool zeroOptional)
+{
+    TimeList all;
+    for (const auto& directory : directories)
+        for (const auto& t : Time::timeDirectories(directory))
+            if (std::none_of(all.begin(), all.end(), [&](const auto& a) { return a.second == t.second; })) all.push_back(t);
+    std::sort(all.begin(), all.end());
+    const std::string where = directories.empty() ? std::string("no directory")
+                            : directories.size() == 1 ? directories.front().string()
+                                                      : directories.front().string() + " .. " + directories.back().filename().string();
+    return selectAmong(args, all, where, zeroOptional);
 }
 
 }  // namespace sphdem::timeSelector

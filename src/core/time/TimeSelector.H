@@ -21,10 +21,15 @@ namespace timeSelector
 void addOptions(ArgList& args, const std::string& verb, bool zeroOptional = false);
 
 // The case's time directories the options select, in time order: (value, directory name).
-// Throws a FatalError when the case has none or the selection matches none.
+// Throws a FatalError when the case has none or the selection matches none. Warns when the case
+// is decomposed and its processor directories hold times the case does not (a run in parallel
+// not yet reconstructed: what the user asked for is most likely there).
 std::vector<std::pair<double, std::string>> select(const ArgList& args, bool zeroOptional = false);
 // The same among the time directories of `directory` (a decomposed case's processor0).
 std::vector<std::pair<double, std::string>> select(const ArgList& args, const std::filesystem::path& directory,
+                                                   bool zeroOptional = false);
+// The same among the times any of `directories` has (every processor directory of a case).
+std::vector<std::pair<double, std::string>> select(const ArgList& args, const std::vector<std::filesystem::path>& directories,
                                                    bool zeroOptional = false);
 
 }  // namespace timeSelector

@@ -1,1 +1,1 @@
-sphdem_application(sphdemListTimes SOURCES sphdemListTimes.C DEPENDS core)
+sphdem_application(sphdemListTimes SOURCES sphdemListTimes.C DEPENDS core decomposition)
