@@ -246,9 +246,9 @@ long DistributedGrains<Dim>::sum(long v) const
 }
 
 template<int Dim>
-void DistributedGrains<Dim>::sum(std::vector<long>& values) const
+void DistributedGrains<Dim>::sum(std::vector<std::int64_t>& values) const
 {
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
 }
 
 template<int Dim>

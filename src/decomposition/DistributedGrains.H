@@ -40,7 +40,7 @@ public:
     double max(double v) const override;
     double sum(double v) const override;
     long sum(long v) const override;
-    void sum(std::vector<long>& values) const override;
+    void sum(std::vector<std::int64_t>& values) const override;
     unsigned anyOf(unsigned bits) const override;
     std::vector<std::string> gatherOnMaster(const std::vector<std::string>& lines) const override;
     // Every process's own grains of `grains`, by id, on the master (empty on the others), for

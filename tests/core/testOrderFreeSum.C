@@ -57,7 +57,7 @@ TEST(OrderFreeSum, givesTheSameBitsInAnyOrder)
 TEST(OrderFreeSum, partsAddedAcrossProcessesGiveTheWholeSum)
 {
     // Three "processes" hold uneven shares; their parts added element by element (as MPI_SUM of
-    // longs does) give the single sum's bits.
+    // 64-bit integers does) give the single sum's bits.
     const std::vector<double> x = mixedTerms();
     OrderFreeSum share[3];
     for (std::size_t i = 0; i < x.size(); ++i) share[i < 100 ? 0 : i < 3000 ? 1 : 2].add(x[i]);
@@ -68,8 +68,8 @@ TEST(OrderFreeSum, partsAddedAcrossProcessesGiveTheWholeSum)
 
 TEST(OrderFreeSum, isTheExactSumRounded)
 {
-    // Exact totals: terms that cancel leave the small ones (a plain sum loses them), and the
-    // result is within an ulp of the true sum.
+    // Exact totals: terms that cancel leave the small ones (a plain sum loses them); the double
+    // made from them is near the true sum (here within an ulp of 1).
     EXPECT_EQ(orderFree({1e20, 3.0, -1e20, 4.0}), 7.0);
     EXPECT_EQ(orderFree({1.0, std::ldexp(1.0, -80), -1.0}), std::ldexp(1.0, -80));
     std::vector<double> tenth(10, 0.1);

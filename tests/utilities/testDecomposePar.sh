@@ -8,7 +8,7 @@
 # - the merged time is the written one (by id), and a run continued from it is the run continued
 #   from the original bit for bit (its grains come in id order instead of by cell, and the DEM's
 #   forces do not depend on the order), where losing the contact history moves the grains by
-#   6e-5 m (the control that shows the comparison can fail);
+#   5e-5 m (the control that shows the comparison can fail);
 # - bad input is refused with the case untouched.
 set -u
 python=$1 tutorial=$2

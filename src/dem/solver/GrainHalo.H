@@ -9,6 +9,7 @@
 #include "WallContactHistory.H"
 #include "particleSet/ParticleSet.H"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,7 +52,7 @@ public:
     virtual double max(double v) const = 0;
     virtual double sum(double v) const = 0;
     virtual long sum(long v) const = 0;
-    virtual void sum(std::vector<long>& values) const = 0;  // element by element, in place
+    virtual void sum(std::vector<std::int64_t>& values) const = 0;  // element by element, in place
     // The bits set on any process (one reduction for several flags).
     virtual unsigned anyOf(unsigned bits) const = 0;
     bool any(bool v) const { return anyOf(v ? 1u : 0u) != 0; }

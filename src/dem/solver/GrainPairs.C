@@ -118,7 +118,8 @@ void GrainPairs<Dim>::sortEntriesByPartnerId(const std::vector<label>& ids)
     for (std::size_t g = 0; g < n; ++g)
     {
         const auto begin = entries.begin() + long(start[g]), end = entries.begin() + long(start[g + 1]);
-        // (a grain has a few tens of pairs at most: an insertion sort)
+        if (end - begin < 2) continue;
+        // (a grain has a few tens of pairs, a large one among small ones a few hundred: an insertion sort)
         for (auto k = begin + 1; k < end; ++k)
             for (auto j = k; j > begin && partnerId(*(j - 1)) > partnerId(*j); --j) std::iter_swap(j - 1, j);
     }
