@@ -267,21 +267,14 @@ void DemSolver<Dim>::migrate(typename GrainPairs<Dim>::Saved& springs, bool bala
 {
     // Lost grains move too, flagged (logged once, where they were lost; removed where they are).
     std::vector<char> lost(lost_.begin(), lost_.begin() + long(std::min(lost_.size(), nOwned())));
-    // A grain's work: its integration and its pairs (each evaluated where the grain is, ghosts'
-    // too), scaled so that the process's total is the time it spent on them since the last
-    // balance: what a touching pair costs against one apart, or a dense region against a loose
-    // one, is then measured, not modelled. (The cuts then depend on the machine, which changes
-    // no result: the forces do not depend on them. Passed on every process alike: the halo's
-    // decision is a collective one.)
+    // A grain's work: its integration and its pairs (each evaluated where the grain is, ghosts' too);
+    // a count, so that a rerun cuts where the first run did (doc/parallel.md: neither a touching
+    // pair weighed by its cost nor the measured time balanced better).
+    // (Passed on every process alike: the halo's decision is a collective one.)
     const std::size_t owned = nOwned();
     std::vector<double> work(owned, 1.0);
     if (pairs_.start.size() == grains_.size() + 1)  // (none before the first build)
         for (std::size_t i = 0; i < owned; ++i) work[i] += double(pairs_.start[i + 1] - pairs_.start[i]);
-    const double spent = timers_.secondsOf(tContacts_) + timers_.secondsOf(tIntegrate_);
-    const double total = std::accumulate(work.begin(), work.end(), 0.0);
-    if (spent > balancedAt_ && total > 0)
-        for (double& w : work) w *= (spent - balancedAt_) / total;
-    balancedAt_ = spent;
     halo_->migrate(grains_, lost, springs, wallHistory_, balance ? &work : nullptr);
     lost_ = std::move(lost);
 }

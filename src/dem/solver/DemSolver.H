@@ -140,7 +140,6 @@ private:
     ParticleSet<Dim>& grains_;
     GrainHalo<Dim>* halo_;
     typename GrainPairs<Dim>::Saved startSprings_;  // a run across processes: the read history, until the first build
-    double balancedAt_ = 0;  // the time spent on contacts and integration at the last balance
     DemSettings<Dim> settings_;
     Vector<Dim> gravity_;
     std::filesystem::path caseDir_;
