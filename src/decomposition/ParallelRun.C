@@ -50,8 +50,8 @@ void ParallelRun::checkSameStart(double time, const std::string& timeName) const
                                                                + ", but not every processor does (from " + numberText(earliest)
                                                                + " to " + numberText(latest) + " s): a run stopped while writing "
                                                                "leaves its last time on some processors only; remove that time from "
-                                                               "the processors that have it (sphdemListTimes -processor -time "
-                                                               + numberText(latest) + " -rm), or start from an earlier time they all have");
+                                                               "the processors that have it (sphdemListTimes -processor -latestTime -rm), "
+                                                               "or start from an earlier time they all have");
 }
 
 void ParallelRun::reportPhases(std::ostream& os, const PhaseTimers& timers) const

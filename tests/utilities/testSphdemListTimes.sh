@@ -3,6 +3,7 @@
 # of known times, as foamListTimes does them; -processor on a decomposed case, whose processors
 # may differ in their last time (a run killed while writing), and the warning that a decomposed
 # case holds times in its processor directories only.
+set -o pipefail  # (a crash of sphdemListTimes fails the listing, not just its output)
 list=$1
 . "$(dirname "$0")/../common/ShellTestFunctions"
 expect() { # expect "<wanted output>" args...

@@ -76,7 +76,7 @@ void warnIfNotReconstructed(const std::filesystem::path& caseDir, const TimeList
         if (std::none_of(caseTimes.begin(), caseTimes.end(), [&](const auto& c) { return c.second == t.second; })) missing.push_back(t);
     if (missing.empty()) return;
     warning(caseDir.string() + " is decomposed, and processor0 holds " + std::to_string(missing.size()) + " time(s) the case does not ("
-            + missing.front().second + (missing.size() > 1 ? " to " + missing.back().second : "")
+            + (missing.size() > 1 ? "the first " + missing.front().second + ", the last " + missing.back().second : missing.front().second)
             + "): run reconstructPar to have them here (sphdemListTimes -processor lists them)");
 }
 
