@@ -1,8 +1,8 @@
 #pragma once
 // The grains of a run across processes (isphDem -parallel): Zoltan's subdomains, one per
 // process, partitioned from the grains of the start time with the weights of
-// system/decomposeParDict, and again from their work (the DEM's measured time, spread over its
-// grains by their pairs) when it drifts out of balance (maxImbalance); grains that leave their subdomain move to its owner at the
+// system/decomposeParDict, and again from their work (pairs) when it drifts out of balance
+// (maxImbalance); grains that leave their subdomain move to its owner at the
 // DEM's neighbour-list rebuilds with every field and their springs; each process receives as
 // ghosts the grains within `reach` (the DEM's pair reach, d_max (1 + neighbourSkin)) of its
 // subdomain, whose states are refreshed every sub-step along the exchange plan of the rebuild.

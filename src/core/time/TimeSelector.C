@@ -119,9 +119,8 @@ TimeList select(const ArgList& args, const std::vector<std::filesystem::path>& d
         for (const auto& t : Time::timeDirectories(directory))
             if (std::none_of(all.begin(), all.end(), [&](const auto& a) { return a.second == t.second; })) all.push_back(t);
     std::sort(all.begin(), all.end());
-    const std::string where = directories.empty() ? std::string("no directory")
-                            : directories.size() == 1 ? directories.front().string()
-                                                      : directories.front().string() + " .. " + directories.back().filename().string();
+    // ("case/processor0 .. processor3")
+    const std::string where = directories.front().string() + (directories.size() > 1 ? " .. " + directories.back().filename().string() : "");
     return selectAmong(args, all, where, zeroOptional);
 }
 

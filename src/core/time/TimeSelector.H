@@ -28,7 +28,7 @@ std::vector<std::pair<double, std::string>> select(const ArgList& args, bool zer
 // The same among the time directories of `directory` (a decomposed case's processor0).
 std::vector<std::pair<double, std::string>> select(const ArgList& args, const std::filesystem::path& directory,
                                                    bool zeroOptional = false);
-// The same among the times any of `directories` has (every processor directory of a case).
+// The same among the times any of `directories` (at least one) has: every processor directory of a case.
 std::vector<std::pair<double, std::string>> select(const ArgList& args, const std::vector<std::filesystem::path>& directories,
                                                    bool zeroOptional = false);
 

@@ -59,7 +59,8 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
     // run across processes splits them, and a stiffness one bit off makes a run drift from the
     // serial or uninterrupted one).
     OrderFreeSum massSum;
-    for (std::size_t i = 0; i < nOwned(); ++i) massSum.add(grains_.template field<scalar>("mass")[i]);
+    const auto& masses = grains_.template field<scalar>("mass");
+    for (std::size_t i = 0; i < nOwned(); ++i) massSum.add(masses[i]);
     if (halo_) halo_->sum(massSum.parts());
     const double count = globalSum(double(nOwned()));
     const double meanMass = count == 0 ? 1 : massSum.value() / count;
