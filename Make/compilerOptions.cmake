@@ -9,7 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # -O3 without -ffast-math: the NaN/Inf guards and the bit-exact restart tests rely on IEEE semantics.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=x86-64-v2")
+# -fno-math-errno changes no result (nothing reads errno): a root is then one instruction, not a
+# test and a call for negative arguments, and loops with roots may vectorise.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=x86-64-v2 -fno-math-errno")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # Libraries and programs find each other inside platforms/ after installation.

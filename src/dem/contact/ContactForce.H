@@ -10,6 +10,7 @@
 // Force on body 1: -F_n n + F_t; torque on body 1: (R_1 n) x F_t + M_roll; on body 2 the
 // reaction (torque (R_2 n) x F_t - M_roll).
 
+#include "ContactBodies.H"
 #include "ContactModel.H"
 #include "InteractionProperties.H"
 #include "grains/Spin.H"
@@ -27,10 +28,8 @@ struct ContactGeometry
     double overlap;
     Vector<Dim> relativeVelocity;  // at the force's time level (for the dashpots)
     Vector<Dim> slipVelocity;      // over the last step, (x(n+1) - x(n)) / dt (for the tangential spring)
-    Spin<Dim> relativeSpin;
-    double effectiveMass;    // m1 m2 / (m1 + m2), or m1 against a wall
-    double effectiveRadius;  // R1 R2 / (R1 + R2), or R1
-    double rollingInertia;   // I1 I2 / (I1 + I2), or I1: limits the rolling torque per step
+    Spin<Dim> relativeSpin;        // omega_1 - omega_2 without its twist about n (read by the rolling laws only)
+    ContactBodies bodies;
 };
 
 template<int Dim>
@@ -59,12 +58,12 @@ inline Vector<Dim> tangentialForce(const ContactGeometry<Dim>& c, double kt, dou
     }
     spring += (c.slipVelocity - c.slipVelocity.dot(n) * n) * dt;
     Vector<Dim> ft = -kt * spring - etaT * vt;
-    const double magnitude = ft.norm();
-    if (magnitude > limit)
+    // Compared squared: the root (a long latency on every contact) is needed only when sliding.
+    if (ft.squaredNorm() > limit * limit)
     {
         // Sliding: cap at mu F_n and shorten the spring to match, so that the force stays at the
         // Coulomb limit without storing more elastic energy.
-        ft *= limit / magnitude;
+        ft *= limit / ft.norm();
         spring = kt > 0 ? Vector<Dim>(-(ft + etaT * vt) / kt) : Vector<Dim>::Zero();
     }
     return ft;
@@ -83,22 +82,22 @@ inline ContactCoefficients contactCoefficients(const ContactGeometry<Dim>& c, co
     ContactCoefficients k;
     if constexpr (L::normal == NormalLaw::linear)
     {
-        k.etaN = 2 * p.dampingRatio * std::sqrt(c.effectiveMass * p.stiffness);
+        k.etaN = c.bodies.etaN;
         k.elasticForce = p.stiffness * std::max(c.overlap, 0.0);
         k.kt = p.tangentialStiffnessRatio * p.stiffness;
-        k.etaT = 2 * p.dampingRatio * std::sqrt(c.effectiveMass * k.kt);
+        k.etaT = c.bodies.etaT;
     }
     else
     {
         // Hertz F = 4/3 E* sqrt(R*) delta^3/2, contact stiffness S_n = 2 E* a, a = sqrt(R* delta);
         // Mindlin S_t = 8 G* a. Damping 2 sqrt(5/6) zeta sqrt(S m*) (Tsuji et al. 1992 as in LIGGGHTS).
-        const double a = std::sqrt(c.effectiveRadius * std::max(c.overlap, 0.0));
+        const double a = std::sqrt(c.bodies.effectiveRadius * std::max(c.overlap, 0.0));
         const double Sn = 2 * p.effectiveYoungsModulus * a;
         const double factor = 2 * std::sqrt(5.0 / 6.0) * p.dampingRatio;
         k.elasticForce = 4.0 / 3.0 * p.effectiveYoungsModulus * a * std::max(c.overlap, 0.0);
-        k.etaN = factor * std::sqrt(Sn * c.effectiveMass);
+        k.etaN = factor * std::sqrt(Sn * c.bodies.effectiveMass);
         k.kt = 8 * p.effectiveShearModulus * a;
-        k.etaT = factor * std::sqrt(k.kt * c.effectiveMass);
+        k.etaT = factor * std::sqrt(k.kt * c.bodies.effectiveMass);
     }
     return k;
 }
@@ -139,9 +138,9 @@ inline Spin<Dim> rollingTorque(const ContactGeometry<Dim>& c, const InteractionP
     {
         // Constant torque mu_r R* F_n against the relative rolling. Below the spin the torque removes
         // in two steps it acts viscously, so it stops rolling without reversing it (no chatter).
-        const double torque = p.rollingFriction * c.effectiveRadius * compressive;
+        const double torque = p.rollingFriction * c.bodies.effectiveRadius * compressive;
         const double spin = spinNorm(c.relativeSpin);
-        const double regular = std::max(2 * torque * dt / c.rollingInertia, 1e-300);
+        const double regular = std::max(2 * torque * dt / c.bodies.rollingInertia, 1e-300);
         return -torque / std::max(spin, regular) * c.relativeSpin;
     }
     else if constexpr (L::rolling == RollingLaw::viscous)

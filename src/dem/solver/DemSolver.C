@@ -118,7 +118,7 @@ void DemSolver<Dim>::buildFirstPairs(const fs::path& historyDir, bool lastBuildK
     else if (lastBuildKnown)
     {
         const PhaseTimers::Scope s(timers_, tSearch_);
-        pairs_.rebuild(origin, radius_, skin_, &grains_.id());
+        listPairs(origin);
         pairs_.restore(adoptHistory(history), grains_.id());
     }
     else
@@ -245,9 +245,30 @@ void DemSolver<Dim>::rebuildPairs(bool sortFirst, const std::vector<char>* keep)
         updateDerived();
     }
     auto& x = grains_.position();
-    pairs_.rebuild(x, radius_, skin_, &grains_.id(), nOwned());
+    listPairs(x);
     pairs_.restore(saved, grains_.id());
     grains_.template field<Vector<Dim>>("verletOrigin") = x;
+}
+
+template<int Dim>
+void DemSolver<Dim>::listPairs(const std::vector<Vector<Dim>>& x)
+{
+    pairs_.rebuild(x, radius_, skin_, &grains_.id(), nOwned());
+    const auto& m = grains_.template field<scalar>("mass");
+    withContactLaws(settings_.model, [&](auto laws)
+    {
+        using L = decltype(laws);
+        pairs_.bodies.resize(pairs_.size());
+        #pragma omp parallel for schedule(static) if (parallel())
+        for (std::size_t c = 0; c < pairs_.size(); ++c)
+        {
+            const unsigned i = pairs_.first[c], j = pairs_.second[c];
+            const double rollingInertia = isFixed(i) != isFixed(j) ? inertia_[isFixed(i) ? j : i]
+                                                                  : inertia_[i] * inertia_[j] / (inertia_[i] + inertia_[j]);
+            pairs_.bodies[c] = contactBodies<L>(effectiveMass(m, i, j), radius_[i] * radius_[j] / (radius_[i] + radius_[j]),
+                                                rollingInertia, grainGrain_);
+        }
+    });
 }
 
 template<int Dim>
@@ -307,7 +328,6 @@ void DemSolver<Dim>::grainGrainForces(double h)
     const auto& wHalf = grains_.template field<Spin<Dim>>("omega");
     const auto& v = predictedU_;
     const auto& w = predictedOmega_;
-    const auto& m = grains_.template field<scalar>("mass");
     const InteractionProperties& p = grainGrain_;
     GrainPairs<Dim>& P = pairs_;
     #pragma omp parallel for schedule(static) if (parallel())
@@ -333,10 +353,8 @@ void DemSolver<Dim>::grainGrainForces(double h)
         g.relativeVelocity = v[i] - v[j] + cross(w[i], Vector<Dim>(radius_[i] * n)) + cross(w[j], Vector<Dim>(radius_[j] * n));
         g.slipVelocity = vHalf[i] - vHalf[j] + cross(wHalf[i], Vector<Dim>(radius_[i] * n))
                        + cross(wHalf[j], Vector<Dim>(radius_[j] * n));
-        g.relativeSpin = twistFree(Spin<Dim>(w[i] - w[j]), n);
-        g.effectiveMass = effectiveMass(m, i, j);
-        g.effectiveRadius = radius_[i] * radius_[j] / (radius_[i] + radius_[j]);
-        g.rollingInertia = isFixed(i) != isFixed(j) ? inertia_[isFixed(i) ? j : i] : inertia_[i] * inertia_[j] / (inertia_[i] + inertia_[j]);
+        if constexpr (L::rolling != RollingLaw::none) g.relativeSpin = twistFree(Spin<Dim>(w[i] - w[j]), n);
+        g.bodies = P.bodies[c];
         const ContactForce<Dim> f = contactForce<L>(g, p, P.spring[c], h);
         P.force[c] = f.force;
         P.torqueFirst[c] = cross(Vector<Dim>(radius_[i] * n), f.tangential) + f.rollingTorque;
@@ -410,10 +428,8 @@ void DemSolver<Dim>::grainWallForces(double h)
         const Vector<Dim> arm = radius_[i] * c.normal, wallVelocity = walls_[wall]->velocity(time_);
         g.relativeVelocity = v[i] + cross(w[i], arm) - wallVelocity;
         g.slipVelocity = vHalf[i] + cross(wHalf[i], arm) - wallVelocity;
-        g.relativeSpin = twistFree(w[i], c.normal);
-        g.effectiveMass = m[i];
-        g.effectiveRadius = radius_[i];
-        g.rollingInertia = inertia_[i];
+        if constexpr (L::rolling != RollingLaw::none) g.relativeSpin = twistFree(w[i], c.normal);
+        g.bodies = contactBodies<L>(m[i], radius_[i], inertia_[i], grainWall_[wall]);
         const ContactForce<Dim> f = contactForce<L>(g, grainWall_[wall], springs[k], h);
         F[i] += f.force;
         T[i] += cross(arm, f.tangential) + f.rollingTorque;

@@ -107,6 +107,8 @@ private:
     // are removed, across processes the grains move to their subdomains, then (sortFirst) they
     // are sorted by cell, and the ghosts are attached.
     void rebuildPairs(bool sortFirst, const std::vector<char>* keep = nullptr);
+    // The neighbour list from positions x, with each pair's ContactBodies.
+    void listPairs(const std::vector<Vector<Dim>>& x);
     void sortGrainsByCell();
     // The neighbour list of the start with the springs of the start time's contactHistory (in
     // `historyDir`, if any); `lastBuildKnown`: a restart that has the positions of the last build.

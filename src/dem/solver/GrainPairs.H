@@ -5,6 +5,7 @@
 // its pairs, so that the forces are gathered per grain in parallel without atomics and every
 // pair force enters both grains as the same number with opposite signs (momentum to round-off).
 
+#include "contact/ContactBodies.H"
 #include "grains/Spin.H"
 #include "neighbours/CellList.H"
 #include "neighbours/PairList.H"
@@ -25,6 +26,7 @@ struct GrainPairs
 {
     std::vector<unsigned> first, second;        // candidate pairs, first < second (indices, or ids: rebuild)
     std::vector<Vector<Dim>> spring;            // tangential history per candidate
+    std::vector<ContactBodies> bodies;          // per candidate, set by the solver after each rebuild
     std::vector<Vector<Dim>> force;             // on `first` (the reaction acts on `second`)
     std::vector<Spin<Dim>> torqueFirst, torqueSecond;
     std::vector<char> touching;

@@ -9,9 +9,12 @@ template<int Dim>
 void WallContactHistory<Dim>::lookup(const std::vector<Key>& now, std::vector<Vector<Dim>>& out) const
 {
     out.assign(now.size(), Vector<Dim>::Zero());
+    // Both lists are sorted: one walk through the stored keys (a search per contact cost as much
+    // as the wall contacts' forces).
+    auto it = keys.begin();
     for (std::size_t c = 0; c < now.size(); ++c)
     {
-        const auto it = std::lower_bound(keys.begin(), keys.end(), now[c]);
+        while (it != keys.end() && *it < now[c]) ++it;
         if (it != keys.end() && *it == now[c])
         {
             out[c] = springs[it - keys.begin()];
