@@ -6,10 +6,11 @@
 set -o pipefail  # (a crash of sphdemListTimes fails the listing, not just its output)
 list=$1
 . "$(dirname "$0")/../common/ShellTestFunctions"
+listed=$work  # the case that expect lists; its stderr goes to $work/stderr
 expect() { # expect "<wanted output>" args...
     local wanted=$1; shift
     local got
-    got=$("$list" -case "$work" "$@" | xargs) || fail "sphdemListTimes $*: exit status $?"
+    got=$("$list" -case "$listed" "$@" 2> "$work/stderr" | xargs) || fail "sphdemListTimes $*: exit status $?"
     [ "$got" = "$wanted" ] || fail "sphdemListTimes $*: printed '$got', expected '$wanted'"
 }
 mkdir -p "$work/system" "$work/constant"
@@ -36,12 +37,7 @@ grep -q "no time directory but 0" <<< "$out" || fail "a case with only 0: $out"
 decomposed=$work/decomposed
 for p in 0 1; do mkdir -p "$decomposed/processor$p/0" "$decomposed/processor$p/0.1" "$decomposed/processor$p/0.2"; done
 mkdir -p "$decomposed/system" "$decomposed/0" "$decomposed/processor1/0.3"
-expect() { # (as above, on the decomposed case)
-    local wanted=$1; shift
-    local got
-    got=$("$list" -case "$decomposed" "$@" 2> "$work/stderr" | xargs) || fail "sphdemListTimes $*: exit status $?"
-    [ "$got" = "$wanted" ] || fail "sphdemListTimes $*: printed '$got', expected '$wanted'"
-}
+listed=$decomposed
 expect "0.1 0.2 0.3" -processor
 expect "0 0.1 0.2 0.3" -processor -withZero
 "$list" -case "$decomposed" -processor -latestTime -rm || fail "-processor -latestTime -rm: exit status $?"

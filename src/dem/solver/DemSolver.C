@@ -60,9 +60,10 @@ DemSolver<Dim>::DemSolver(ParticleSet<Dim>& grains, DemSettings<Dim> settings, c
     // serial or uninterrupted one).
     OrderFreeSum massSum;
     const auto& masses = grains_.template field<scalar>("mass");
-    for (std::size_t i = 0; i < nOwned(); ++i) massSum.add(masses[i]);
+    const std::size_t owned = nOwned();
+    for (std::size_t i = 0; i < owned; ++i) massSum.add(masses[i]);
     if (halo_) halo_->sum(massSum.parts());
-    const double count = globalSum(double(nOwned()));
+    const double count = globalSum(double(owned));
     const double meanMass = count == 0 ? 1 : massSum.value() / count;
     grainGrain_ = InteractionProperties::read(dict.subDict("grainGrain"), settings_.model, meanMass / 2, false);
     if (const Dictionary* w = dict.findDict("walls"))
