@@ -23,6 +23,7 @@ public:
     std::size_t size() const { return phases_.size(); }
     const std::string& name(std::size_t phase) const { return phases_[phase].name; }
     double secondsOf(std::size_t phase) const { return phases_[phase].seconds; }
+    long callsOf(std::size_t phase) const { return phases_[phase].calls; }
 
     // Table of phases with seconds, share of the total and calls; `total` is the run's wall time.
     void report(std::ostream& os, double total) const;

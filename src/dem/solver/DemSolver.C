@@ -277,7 +277,10 @@ void DemSolver<Dim>::sortGrainsByCell()
 {
     const auto& x = grains_.position();
     CellList<Dim> cells;
-    cells.build(x, maxDiameter_ + skin_, enclosingDomain(x, maxDiameter_));
+    // Cells of 1.1 d_max whatever the skin: the memory order sets the order of the grain terms in
+    // the water's sums, so a skin that changed it would change the coupled run's bits, not only
+    // when the pairs are listed.
+    cells.build(x, maxDiameter_ + 0.1 * maxDiameter_, enclosingDomain(x, maxDiameter_));
     const std::vector<std::size_t> order = cells.cellOrder();
     grains_.reorder(order);
     std::vector<char> lost(lost_.size());
