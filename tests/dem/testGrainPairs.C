@@ -130,3 +130,46 @@ TEST(GrainPairs, eachGrainListsItsPairsInTheOrderOfItsPartnersIds)
     EXPECT_EQ(listed, 2 * pairs.size());
     EXPECT_GE(pairs.size(), 20u) << "the block's neighbours, diagonals included, are listed";
 }
+
+// A rebuild finds each pair's saved spring by its ids: through an offset per lower id when the ids
+// are dense, through a search of all saved pairs when they are spread (grains removed, or ids
+// given by hand). A block of touching grains, each pair given its own spring, shuffled in memory
+// and rebuilt: every pair gets its spring back, in both cases, and a pair new to the list none.
+TEST(GrainPairs, aRebuildRestoresEverySpringWithDenseAndSpreadIds)
+{
+    for (const label stride : {label(1), label(1000000)})
+    {
+        const int n = 30;
+        std::vector<Vector<2>> x;
+        std::vector<label> ids;
+        for (int i = 0; i < n; ++i)
+        {
+            x.emplace_back(0.0019 * (i % 6), 0.0019 * (i / 6));
+            ids.push_back(label(i) * stride);
+        }
+        const std::vector<double> r(n, 0.001);
+        GrainPairs<2> pairs;
+        pairs.rebuild(x, r, 1e-4, &ids);
+        const auto springOf = [&](label a, label b) { return Vector<2>(1e-9 * double(a / stride), 1e-9 * double(b / stride)); };
+        for (std::size_t c = 0; c + 1 < pairs.size(); ++c)  // (the last pair is left without a spring)
+            pairs.spring[c] = springOf(ids[pairs.first[c]], ids[pairs.second[c]]);
+        const auto saved = pairs.save(ids);
+        ASSERT_EQ(saved.keys.size(), pairs.size() - 1);
+
+        std::vector<std::size_t> order(n);
+        for (int i = 0; i < n; ++i) order[std::size_t(i)] = std::size_t((7 * i + 3) % n);
+        std::vector<Vector<2>> shuffled;
+        std::vector<label> shuffledIds;
+        for (std::size_t o : order) shuffled.push_back(x[o]), shuffledIds.push_back(ids[o]);
+        const label lastA = ids[pairs.first.back()], lastB = ids[pairs.second.back()];
+        pairs.rebuild(shuffled, r, 1e-4, &shuffledIds);
+        pairs.restore(saved, shuffledIds);
+        ASSERT_EQ(pairs.size(), saved.keys.size() + 1);
+        for (std::size_t c = 0; c < pairs.size(); ++c)
+        {
+            const label a = shuffledIds[pairs.first[c]], b = shuffledIds[pairs.second[c]];
+            const bool last = GrainPairs<2>::key(a, b) == GrainPairs<2>::key(lastA, lastB);
+            EXPECT_EQ(pairs.spring[c], last ? Vector<2>::Zero() : springOf(a, b)) << "ids " << a << ", " << b << ", stride " << stride;
+        }
+    }
+}

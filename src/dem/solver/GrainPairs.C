@@ -48,13 +48,31 @@ typename GrainPairs<Dim>::Saved GrainPairs<Dim>::save(const std::vector<label>& 
 template<int Dim>
 void GrainPairs<Dim>::restore(const Saved& saved, const std::vector<label>& ids)
 {
+    // The saved keys are sorted by lower id, then higher: where the ids are dense (the usual
+    // case: they are numbered from 0 and few grains leave) an offset per lower id narrows a
+    // pair's search to that grain's few saved pairs. A search through all of them cost as much
+    // as building the list (the 2D granular collapse rebuilds every few sub-steps).
+    const std::uint64_t lowest = saved.keys.empty() ? 0 : saved.keys.front() >> 32,
+                        highest = saved.keys.empty() ? 0 : saved.keys.back() >> 32;
+    const bool dense = highest - lowest < 4 * saved.keys.size() + 1024;
+    std::vector<std::size_t> byLowerId(dense ? highest - lowest + 2 : 0, 0);
+    for (std::size_t s = 0; dense && s < saved.keys.size(); ++s) ++byLowerId[(saved.keys[s] >> 32) - lowest + 1];
+    std::partial_sum(byLowerId.begin(), byLowerId.end(), byLowerId.begin());
+    const auto range = [&](std::uint64_t k) -> std::pair<std::size_t, std::size_t>
+    {
+        if (!dense) return {0, saved.keys.size()};
+        const std::uint64_t a = k >> 32;
+        if (a < lowest || a > highest) return {0, 0};
+        return {byLowerId[a - lowest], byLowerId[a - lowest + 1]};
+    };
     // Parallel only for large lists: a rebuild happens every few sub-steps (see DemSolver::parallel).
     #pragma omp parallel for schedule(static) if (size() > 16384)
     for (std::size_t c = 0; c < size(); ++c)
     {
         const std::uint64_t k = key(ids[first[c]], ids[second[c]]);
-        const auto it = std::lower_bound(saved.keys.begin(), saved.keys.end(), k);
-        const bool found = it != saved.keys.end() && *it == k;
+        const auto [from, to] = range(k);
+        const auto it = std::lower_bound(saved.keys.begin() + long(from), saved.keys.begin() + long(to), k);
+        const bool found = it != saved.keys.begin() + long(to) && *it == k;
         const Vector<Dim> fromLowerId = found ? saved.springs[std::size_t(it - saved.keys.begin())] : Vector<Dim>::Zero();
         spring[c] = ids[first[c]] < ids[second[c]] ? fromLowerId : Vector<Dim>(-fromLowerId);
     }
