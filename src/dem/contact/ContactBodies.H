@@ -2,8 +2,7 @@
 // What a contact's laws need of its two bodies that stays the same while they touch: their
 // effective mass, radius and rolling inertia and, for the linear law, the dashpots. A pair of
 // grains keeps it from one neighbour-list build to the next, so that its sub-steps do not repeat
-// two roots and three divisions (in the dense 3D bed of benchmarkDem a contact's force takes
-// about 50 ns; these took a fifth of it).
+// two roots and three divisions (5% of the run on the dense 3D bed of benchmarkDem).
 
 #include "ContactModel.H"
 #include "InteractionProperties.H"
