@@ -155,7 +155,7 @@ TEST(NeighbourSearch, transposedPairsAreTheReverseSearch)
 // ISPH searches once per step with a 10% skin, then keeps the pairs within the support at the
 // predicted positions with their kernel values. After a move smaller than half the skin those
 // must be exactly the pairs a search at the new positions finds, with W and dW/dr / r of the
-// kernel (to round-off), each reported once to the caller.
+// kernel (to round-off), each reported once to the caller with its |r|^2.
 TEST(NeighbourSearch, supportPairsAreTheSearchAtTheMovedPositions)
 {
     Domain<3> domain;
@@ -178,10 +178,11 @@ TEST(NeighbourSearch, supportPairsAreTheSearchAtTheMovedPositions)
     PairList candidates;
     buildPairList(x, x, cells, support + skin, true, candidates);
     SupportPairs<3> pairs;
-    std::vector<double> reportedW(x.size(), 0.0);
+    std::vector<double> reportedW(x.size(), 0.0), reportedGradR2(x.size(), 0.0);
     std::vector<int> reports(x.size(), 0);
-    buildSupportPairs(candidates, moved, domain, kernel, support, pairs, [&](std::size_t i, unsigned, double W) {
-        reportedW[i] += W;
+    buildSupportPairs(candidates, moved, domain, kernel, support, pairs, [&](std::size_t i, unsigned, const PairGeometry& g) {
+        reportedW[i] += g.W;
+        reportedGradR2[i] += g.gradFactor * g.r2;
         ++reports[i];
     });
 
@@ -193,7 +194,7 @@ TEST(NeighbourSearch, supportPairsAreTheSearchAtTheMovedPositions)
         for (std::size_t j = 0; j < x.size(); ++j)
             if (j != i && domain.displacement(moved[i], moved[j]).norm() < support) expected.insert(unsigned(j));
         std::set<unsigned> found;
-        double sumW = 0;
+        double sumW = 0, sumGradR2 = 0;
         for (std::size_t q = pairs.begin(i); q < pairs.end(i); ++q)
         {
             const unsigned j = pairs.neighbours[q];
@@ -202,10 +203,14 @@ TEST(NeighbourSearch, supportPairsAreTheSearchAtTheMovedPositions)
             EXPECT_NEAR(pairs.W[q], kernel.W(r), 1e-12 * kernel.W(0));
             EXPECT_NEAR(pairs.gradFactor[q], kernel.dWdr(r) / r, 1e-9 * std::abs(kernel.dWdr(0.5 * support) / (0.5 * support)));
             sumW += pairs.W[q];
+            sumGradR2 += pairs.gradFactor[q] * domain.displacement(moved[i], moved[j]).squaredNorm();
         }
         ASSERT_EQ(found, expected) << "particle " << i;
         EXPECT_EQ(std::size_t(reports[i]), pairs.end(i) - pairs.begin(i));
         EXPECT_DOUBLE_EQ(reportedW[i], sumW);
+        // the reported |r|^2 is the pair's at the moved positions, bit for bit (the free surface's
+        // missing support is summed from it and must equal a sweep's over the kept pairs)
+        EXPECT_EQ(reportedGradR2[i], sumGradR2);
         total += expected.size();
     }
     EXPECT_GT(total, 10 * x.size()) << "the test must exercise real neighbourhoods";

@@ -4,7 +4,7 @@
 //
 // The free surface as the support it misses (with the default, conservative gradient): every
 // water particle keeps its pressure row; where the free surface cuts a particle's kernel support,
-// the row gains the Dirichlet condition p = 0 on the missing part (weighMissingSupport), a weight
+// the row gains the Dirichlet condition p = 0 on the missing part (missingSupportWeight), a weight
 // that vanishes continuously where the support fills. Measured against p = 0
 // imposed on the particles flagged as free surface (a dam break against a far wall, 10 mm; the
 // still tank): a flag is binary, and water at a cavity or in a gap at a wall crosses the threshold
@@ -28,14 +28,15 @@ void IsphSolver<Dim>::detectFreeSurface()
 {
     withKernel<Dim>(settings_.kernel.kernel, h_, [&](const auto& kernel) { densityAtPrediction(kernel); });
     auto& surface = *f_.surface;
+    missingSupport_.resize(fluid_.size());
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(fluid_.size()); ++li)
     {
         const std::size_t i = std::size_t(li);
         densityRatio_[i] /= n0_;
         surface[i] = densityRatio_[i] < settings_.freeSurfaceThreshold ? 1.0 : 0.0;
+        missingSupport_[i] = hardSurface_ ? 0.0 : missingSupportWeight(presentSupport_[i]);
     }
-    weighMissingSupport();
     pinFloatingClusters(surface);
 }
 
@@ -52,45 +53,38 @@ void IsphSolver<Dim>::densityAtPrediction(const Kernel& kernel)
     const bool porousWater = porous();
     const double* eps = porousWater ? in_.porous->porosity->data() : nullptr;
     densityRatio_.resize(nf);
+    presentSupport_.resize(nf);
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(nf); ++li)
+    {
         densityRatio_[std::size_t(li)] = (porousWater ? volume_[std::size_t(li)] / V : 1.0) * kernel.W(0);
-    buildSupportPairs(pairs_, all_, cells_.domain(), kernel, support_, supportPairs_, [&](std::size_t i, unsigned j, double W) {
+        presentSupport_[std::size_t(li)] = 0;
+    }
+    // The same pass sums the Laplacian weight of the neighbours each row has, for the free
+    // surface's missing support (a sweep of its own cost 4% of a 2D dam break's step).
+    const bool weighSupport = !hardSurface_;
+    buildSupportPairs(pairs_, all_, cells_.domain(), kernel, support_, supportPairs_, [&](std::size_t i, unsigned j, const PairGeometry& g) {
         const double weight = porousWater && j < nf ? eps[j] * volume_[j] / (eps[i] * V) : 1.0;
-        densityRatio_[i] += weight * W;
+        densityRatio_[i] += weight * g.W;
+        if (weighSupport) presentSupport_[i] -= laplacianScale_ * 2 * volumeOf(j) * g.gradFactor * g.r2 / (g.r2 + eta2_);
     });
 }
 
 template<int Dim>
-void IsphSolver<Dim>::weighMissingSupport()
+double IsphSolver<Dim>::missingSupportWeight(double present) const
 {
-    // The Laplacian weight sum 2 V |F| of a particle's water and wall neighbours against a full
-    // lattice's (latticeDiagonal_) is the weight of the neighbours it misses. They stand for
-    // mirror images beyond the free surface, p = -p_i, so that p = 0 lies halfway between the
-    // particle and them: twice that weight on the diagonal. A row missing less than
+    // The Laplacian weight sum 2 V |F| of a particle's water and wall neighbours (present)
+    // against a full lattice's (latticeDiagonal_) is the weight of the neighbours it misses. They
+    // stand for mirror images beyond the free surface, p = -p_i, so that p = 0 lies halfway
+    // between the particle and them: twice that weight on the diagonal. A row missing less than
     // 1 - freeSurfaceThreshold of the full weight (disorder, not a surface) gets none, and the
     // weight fades in linearly over the next as much, so that it is continuous. Measured on
     // still water on a floor (testIsphStages): the top layer reads rho g dx (0.56) for the exact
     // 0.5 (missing neighbours at p = 0 instead of mirrored: 1.33; the mirror read without the
     // fade, from 1 - threshold, 0.66).
-    const std::size_t nf = fluid_.size();
-    missingSupport_.assign(nf, 0.0);
-    if (hardSurface_) return;
     const double allowed = (1 - settings_.freeSurfaceThreshold) * latticeDiagonal_;
-#pragma omp parallel for schedule(static)
-    for (long li = 0; li < long(nf); ++li)
-    {
-        const std::size_t i = std::size_t(li);
-        double present = 0;
-        for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
-        {
-            const unsigned j = supportPairs_.neighbours[q];
-            const double r2 = predictedDisplacement(i, j).squaredNorm();
-            present -= laplacianScale_ * 2 * volumeOf(j) * supportPairs_.gradFactor[q] * r2 / (r2 + eta2_);
-        }
-        const double missing = std::max(0.0, latticeDiagonal_ - present);
-        missingSupport_[i] = 2 * missing * std::clamp((missing - allowed) / allowed, 0.0, 1.0);
-    }
+    const double missing = std::max(0.0, latticeDiagonal_ - present);
+    return 2 * missing * std::clamp((missing - allowed) / allowed, 0.0, 1.0);
 }
 
 template<int Dim>

@@ -188,7 +188,7 @@ private:
     void setVolumes();
     void numberPressureRows();
     void sizePressureRows();
-    void fillPressureRow(std::size_t i, double dt, std::vector<std::pair<int, double>>& row);
+    void fillPressureRow(std::size_t i, double dt, std::vector<std::pair<int, double>>& unsortedRow);
     void renumberSolverRows();
     void refuseNonFiniteSource(double dt) const;
     void pressuresFromSolution();
@@ -201,7 +201,7 @@ private:
     [[noreturn]] void stopNonFinite(const std::vector<std::size_t>& bad, const std::string& what, double dt,
                                     const std::vector<Vector<Dim>>& positions) const;
     void pinFloatingClusters(std::vector<scalar>& surface);
-    void weighMissingSupport();
+    double missingSupportWeight(double present) const;  // the diagonal's free-surface weight of a row
     double densityError(std::size_t i) const;
     Domain<Dim> searchDomain() const;
     void buildSearchCells();  // all_ = water then walls at their positions, binned into cells_
@@ -257,7 +257,7 @@ private:
     // full lattice support's weight is latticeDiagonal_.
     bool hardSurface_ = false;
     double latticeDiagonal_ = 0;
-    std::vector<double> missingSupport_;
+    std::vector<double> missingSupport_, presentSupport_;  // presentSupport_: the weight of the neighbours a row has
     // The conservative gradient and its adjoint divergence, normalised on the lattice (1 with the
     // corrected gradient, whose runs stay as they were).
     double gradientScale_ = 1;

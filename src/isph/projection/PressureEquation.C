@@ -17,18 +17,50 @@ namespace sphdem
 
 namespace
 {
-// A pressure row's (column, value) entries into column order. The water sorted by cell lists its
-// neighbours in ascending index, so a row comes sorted but for its diagonal, appended last:
-// that is moved into place. Other rows (across a periodic seam, water not sorted) are sorted.
-void sortByColumn(std::vector<std::pair<int, double>>& row)
+// A pressure row's entries, written straight into the CSR arrays in the order the pairs give
+// them: the water sorted by cell lists its neighbours in ascending index, so a row comes sorted,
+// and its diagonal takes the slot before its first larger column. A row that does not come
+// sorted (across a periodic seam, water not sorted) is sorted when it is complete (finish).
+// Before, every row went through a buffer and a sort: 6% of a 2D dam break's step.
+class CsrRowWriter
 {
-    const auto byColumn = [](const auto& a, const auto& b) { return a.first < b.first; };
-    const auto last = row.end() - 1;
-    if (std::is_sorted(row.begin(), last, byColumn))
-        std::rotate(std::upper_bound(row.begin(), last, *last, byColumn), last, row.end());
-    else
-        std::sort(row.begin(), row.end(), byColumn);
-}
+public:
+    CsrRowWriter(int* columns, double* values, int diagonalColumn)
+        : columns_(columns), values_(values), diagonalColumn_(diagonalColumn)
+    {}
+
+    void add(int column, double value)
+    {
+        if (diagonalSlot_ < 0 && column > diagonalColumn_) diagonalSlot_ = k_++;
+        sorted_ = sorted_ && column >= last_;
+        last_ = column;
+        columns_[k_] = column;
+        values_[k_] = value;
+        ++k_;
+    }
+
+    void finish(double diagonal, std::vector<std::pair<int, double>>& buffer)
+    {
+        if (diagonalSlot_ < 0) diagonalSlot_ = k_++;
+        columns_[diagonalSlot_] = diagonalColumn_;
+        values_[diagonalSlot_] = diagonal;
+        if (sorted_) return;
+        buffer.clear();
+        for (int k = 0; k < k_; ++k)
+            if (k != diagonalSlot_) buffer.emplace_back(columns_[k], values_[k]);
+        const auto byColumn = [](const auto& a, const auto& b) { return a.first < b.first; };
+        std::sort(buffer.begin(), buffer.end(), byColumn);
+        buffer.insert(std::upper_bound(buffer.begin(), buffer.end(), std::pair<int, double>(diagonalColumn_, 0.0), byColumn),
+                      {diagonalColumn_, diagonal});
+        for (int k = 0; k < k_; ++k) columns_[k] = buffer[std::size_t(k)].first, values_[k] = buffer[std::size_t(k)].second;
+    }
+
+private:
+    int* columns_;
+    double* values_;
+    int diagonalColumn_, diagonalSlot_ = -1, k_ = 0, last_ = -1;
+    bool sorted_ = true;
+};
 }  // namespace
 
 template<int Dim>
@@ -37,7 +69,7 @@ void IsphSolver<Dim>::assemblePressure(double dt)
     numberPressureRows();
     sizePressureRows();
     const std::size_t nf = fluid_.size();
-    static thread_local std::vector<std::pair<int, double>> threadRow;  // each thread's row buffer, kept between steps
+    static thread_local std::vector<std::pair<int, double>> threadRow;  // each thread's buffer for a row that comes unsorted
 #pragma omp parallel for schedule(static)
     for (long li = 0; li < long(nf); ++li)
         if (row_[std::size_t(li)] >= 0) fillPressureRow(std::size_t(li), dt, threadRow);
@@ -97,7 +129,7 @@ void IsphSolver<Dim>::sizePressureRows()
 }
 
 template<int Dim>
-void IsphSolver<Dim>::fillPressureRow(std::size_t i, double dt, std::vector<std::pair<int, double>>& row)
+void IsphSolver<Dim>::fillPressureRow(std::size_t i, double dt, std::vector<std::pair<int, double>>& unsortedRow)
 {
     const std::size_t nf = fluid_.size();
     const double rho0 = settings_.rho0;
@@ -105,7 +137,8 @@ void IsphSolver<Dim>::fillPressureRow(std::size_t i, double dt, std::vector<std:
     const bool porousWater = porous();
     const double* eps = porousWater ? in_.porous->porosity->data() : nullptr;  // read once, not per pair
     const long ri = row_[i];
-    row.clear();
+    const int offset = matrix_.outerIndexPtr()[ri];
+    CsrRowWriter out(matrix_.innerIndexPtr() + offset, matrix_.valuePtr() + offset, int(ri));
     double diagonal = 0, divergence = 0, wallFlux = 0, givenFlux = 0;
     for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
     {
@@ -133,20 +166,13 @@ void IsphSolver<Dim>::fillPressureRow(std::size_t i, double dt, std::vector<std:
         divergence += porousWater ? volume_[j] * (eps[j] * uStar_[j] - eps[i] * uStar_[i]).dot(gradW)
                                   : volume_[j] * (uStar_[j] - uStar_[i]).dot(gradW);
         diagonal -= A;
-        if (row_[j] >= 0) row.emplace_back(int(row_[j]), A);
+        if (row_[j] >= 0) out.add(int(row_[j]), A);
         else if (isImposed(j) && surface[j] == 0) givenFlux += A * imposed_->pressure[j];  // Dirichlet p_j
     }
     // The free surface's Dirichlet condition on the support this row misses (FreeSurface.C).
     diagonal += (porousWater ? eps[i] * kappa_[i] : 1.0) * missingSupport_[i];
     if (diagonal <= 0) diagonal = 1;  // isolated from other water: keep the row regular
-    row.emplace_back(int(ri), diagonal);
-    sortByColumn(row);
-    const int offset = matrix_.outerIndexPtr()[ri];
-    for (std::size_t k = 0; k < row.size(); ++k)
-    {
-        matrix_.innerIndexPtr()[offset + long(k)] = row[k].first;
-        matrix_.valuePtr()[offset + long(k)] = row[k].second;
-    }
+    out.finish(diagonal, unsortedRow);
     divergence *= gradientScale_;  // the SPH sum's lattice normalisation (the gradient's adjoint)
     // Moving grains: div(eps u) = -d eps/dt (water leaves where grains gather).
     if (in_.porosityRate) divergence += (*in_.porosityRate)[i];

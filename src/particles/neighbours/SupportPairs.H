@@ -31,8 +31,15 @@ struct SupportPairs
     std::size_t end(std::size_t i) const { return ends[i]; }
 };
 
-// The pairs (i, j) of `candidates` with 0 < |x_i - x_j| < radius; onPair(i, j, W) is called for
-// each, on the thread that owns i (so it may accumulate into slot i without atomics).
+// What buildSupportPairs hands its caller of each pair it keeps: the kernel, the gradient factor
+// and |r_ij|^2, so that a sum over the pairs that needs no more rides on the build's pass.
+struct PairGeometry
+{
+    double W, gradFactor, r2;
+};
+
+// The pairs (i, j) of `candidates` with 0 < |x_i - x_j| < radius; onPair(i, j, geometry) is
+// called for each, on the thread that owns i (so it may accumulate into slot i without atomics).
 template<int Dim, class Kernel, class OnPair>
 void buildSupportPairs(const PairList& candidates, const std::vector<Vector<Dim>>& x, const Domain<Dim>& domain,
                        const Kernel& kernel, double radius, SupportPairs<Dim>& out, OnPair&& onPair)
@@ -59,7 +66,7 @@ void buildSupportPairs(const PairList& candidates, const std::vector<Vector<Dim>
             out.neighbours[k] = j;
             out.W[k] = kernel.W(rn);
             out.gradFactor[k] = kernel.dWdr(rn) / rn;
-            onPair(i, j, out.W[k]);
+            onPair(i, j, PairGeometry{out.W[k], out.gradFactor[k], r2});
             ++k;
         }
         out.ends[i] = k;
