@@ -7,6 +7,8 @@
 #include "IsphSolver.H"
 #include "IsphConstants.H"
 
+#include <cmath>
+
 namespace sphdem
 {
 
@@ -29,7 +31,7 @@ void IsphSolver<Dim>::predictWith(const Kernel& kernel, double dt)
     const std::size_t nf = fluid_.size();
     const auto& x = *f_.x;
     const auto& u = *f_.u;
-    const double nu = settings_.nu, R = support_;
+    const double nu = settings_.nu, R2 = support_ * support_;
     // What drives the water besides the pressure it solves for: gravity and a periodic flow's
     // mean pressure gradient.
     const Vector<Dim> body = settings_.gravity - settings_.meanPressureGradient / settings_.rho0;
@@ -55,8 +57,9 @@ void IsphSolver<Dim>::predictWith(const Kernel& kernel, double dt)
         {
             const unsigned j = pairs_.neighbours[q];
             const Vector<Dim> r = domain.displacement(x[i], all_[j]);
-            const double rn = r.norm();
-            if (rn >= R || rn == 0) continue;
+            const double r2 = r.squaredNorm();
+            if (r2 >= R2 || r2 == 0) continue;  // the candidates beyond the support skip the root
+            const double rn = std::sqrt(r2);
             const double F = laplacianScale_ * kernel.dWdr(rn) * rn / (rn * rn + eta2_);
             const Vector<Dim> du = j < nf ? Vector<Dim>(u[i] - u[j]) : walls_.velocityJump(u[i], r, j - nf);
             a += nuFactor * (2 * nu * volumeOf(j) * F * du);
