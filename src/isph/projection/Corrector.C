@@ -8,6 +8,8 @@
 #include <Eigen/LU>
 
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 namespace sphdem
 {
@@ -99,7 +101,7 @@ void IsphSolver<Dim>::applyPressureGradient(double dt)
             maxSpeed = std::max(maxSpeed, u[i].norm());
             continue;
         }
-        const Vector<Dim> gradP = conservative ? conservativeGradient(i, dt, [](std::size_t, const Vector<Dim>&) {}) : correctedGradient(i);
+        const Vector<Dim> gradP = conservative ? conservativeGradient(i, dt, nullptr) : correctedGradient(i);
         Vector<Dim> uNew = uStar_[i] - (porous() ? dt * kappa_[i] : dt) / rho0 * gradP;
         if (nearestWall_[i] >= 0) walls_.stopPenetration(uNew, std::size_t(nearestWall_[i]), wallGap_[i]);
         maxAcceleration = std::max(maxAcceleration, ((uNew - u[i]) / dt).norm());
@@ -151,28 +153,65 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(std::size_t i, double dt, Wall
     // then still water beside a wall of any orientation stays hydrostatic. Measured (doc/isph.md):
     // with the corrected gradient alone a dam break gains energy at the far wall's impact
     // (+13 J on 3.7 J at a/20 by 0.72 s) and blows up; with this one it loses energy steadily.
+    // The walls' spring beyond its bound per step is taken out (wallSpringExcess).
     const std::size_t nf = fluid_.size();
-    const auto& p = *f_.p;
-    const double rho0 = settings_.rho0;
-    Vector<Dim> gradP = Vector<Dim>::Zero(), corrected;
+    Vector<Dim> gradP = Vector<Dim>::Zero(), corrected, zWater = Vector<Dim>::Zero(), zWall = Vector<Dim>::Zero();
     bool haveCorrected = false;  // needed only beside walls
+    const auto wallTerm = [&](std::size_t q, unsigned j, const Vector<Dim>& r) {
+        if (!haveCorrected) corrected = correctedGradient(i), haveCorrected = true;
+        const double k = porous() ? kappa_[i] : 1.0;  // porous: kappa dp/dn stops u*.n
+        const double pw = walls_.ghostPressure((*f_.p)[i], r, corrected, settings_.rho0 / (k * dt), uStar_[i], j - nf);
+        return Vector<Dim>(gradientScale_ * volume0_ * ((*f_.p)[i] + pw) * supportPairs_.gradFactor[q] * r);
+    };
     for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
     {
         const unsigned j = supportPairs_.neighbours[q];
         const Vector<Dim> r = predictedDisplacement(i, j);
-        double pj, Vj = volume0_;
-        if (j < nf) pj = p[j], Vj = volume_[j];
+        if (j < nf)
+        {
+            gradP += gradientScale_ * volume_[j] * ((*f_.p)[i] + (*f_.p)[j]) * supportPairs_.gradFactor[q] * r;
+            zWater += volume_[j] * supportPairs_.gradFactor[q] * r;
+        }
         else
         {
-            if (!haveCorrected) corrected = correctedGradient(i), haveCorrected = true;
-            const double k = porous() ? kappa_[i] : 1.0;  // porous: kappa dp/dn stops u*.n
-            pj = walls_.ghostPressure(p[i], r, corrected, rho0 / (k * dt), uStar_[i], j - nf);
+            gradP += wallTerm(q, j, r);
+            zWall += volume0_ * supportPairs_.gradFactor[q] * r;
         }
-        const Vector<Dim> term = gradientScale_ * Vj * (p[i] + pj) * supportPairs_.gradFactor[q] * r;
-        gradP += term;
-        if (j >= nf) onWall(j - nf, term);
     }
+    if (zWall.squaredNorm() == 0) return gradP;
+    // The walls' share of the spring, per unit of V0 gradW, and the fraction of it taken out.
+    const auto [share, removed] = wallSpringExcess(i, dt, zWater, zWall);
+    gradP -= removed * share * zWall;
+    if constexpr (!std::is_same_v<std::decay_t<WallTerm>, std::nullptr_t>)
+        for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
+        {
+            const unsigned j = supportPairs_.neighbours[q];
+            if (j < nf) continue;
+            const Vector<Dim> r = predictedDisplacement(i, j);
+            onWall(j - nf, Vector<Dim>(wallTerm(q, j, r) - removed * share * volume0_ * supportPairs_.gradFactor[q] * r));
+        }
     return gradP;
+}
+
+template<int Dim>
+std::pair<double, double> IsphSolver<Dim>::wallSpringExcess(std::size_t i, double dt, const Vector<Dim>& zWater,
+                                                             const Vector<Dim>& zWall) const
+{
+    // For a constant pressure the sum is 2 c p_i (z_water + z_wall), z = sum V gradW over the water
+    // or the wall neighbours: zero on a full lattice, but the wall particles complete the support
+    // the water misses only for water a lattice spacing off them. Otherwise they act as a spring
+    // of stiffness ~ p_i: the walls' share (1 - s) 2 c p_i z_wall beyond s, the scale at which they
+    // would complete it along z_wall (s = -z_water.z_wall / |z_wall|^2, in [0, 2]). Under an
+    // impact's pressure that spring threw water a spacing off the wall into it in one step, and
+    // the next steps grew ninefold each however short (doc/isph.md, "Time step"): it may move a
+    // particle at most maxWallSpringShift spacings a step, and the excess is taken out. Returns
+    // (1 - s) 2 c p_i and the fraction of it taken out (0 in still water and where the step is short).
+    const double s = std::clamp(-zWater.dot(zWall) / zWall.squaredNorm(), 0.0, 2.0);
+    const double share = (1 - s) * 2 * gradientScale_ * (*f_.p)[i];
+    const double k = porous() ? kappa_[i] : 1.0;
+    const double shift = dt * dt * k / settings_.rho0 * std::abs(share) * zWall.norm();
+    const double bound = isph::maxWallSpringShift * dx_;
+    return {share, shift > bound ? 1 - bound / shift : 0.0};
 }
 
 template<int Dim>

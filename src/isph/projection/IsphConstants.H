@@ -29,5 +29,10 @@ inline constexpr double viscousStepFactor = 0.125;
 inline constexpr double accelerationStepFactor = 0.25;
 // A particle's shift per step, at most this many spacings.
 inline constexpr double maxShift = 0.1;
+// The walls' zero-order spring (IsphSolver::wallSpringExcess) may move a particle at most this many
+// spacings a step. Measured on a column thrown at a wall without gravity: 0.1 and 0.03 let it
+// gain energy at some Courant numbers in 0.3-0.5, 0.01 holds at every one to 0.5; calmer flows
+// (the dam breaks, the still tank) never reach it before an impact.
+inline constexpr double maxWallSpringShift = 0.01;
 
 }  // namespace sphdem::isph
