@@ -70,11 +70,13 @@ STUDIES = [
                 "corrected one; errors relative to rho g H and sqrt(g H)."),
     Study("damBreak", "Dam break", "Martin & Moyce (1952), front Z(T) and residual height H(tau)", "tutorials/damBreak",
           spacings(particles, "spacing", [a / 20, a / 28, a / 40, a / 56], ["a/20", "a/28", "a/40", "a/56"]),
-          plot=("front rms shifted", "front rms unshifted"),
+          plot=("front rms shifted", "front rms unshifted"), quick=2,
           common={("system/controlDict", "endTime"): 0.2},
           selfConvergence=SelfConvergence("postProcessing/damBreak/front.csv", ("T", "Z"), "a"),
           notes="To t = 0.2 s (T = 3.7). The front error is over 1 <= T <= 3, unshifted and after the "
-                "best constant time shift (the experiment's gate release; see doc/isph.md)."),
+                "best constant time shift (the experiment's gate release; see doc/isph.md). At the tutorial's "
+                "maxCo 0.4 the coarser runs' volume drifts past the 1% written for a/40 (measured a/20 1.27%, "
+                "a/28 0.98%; 0.48% at a/20 with maxCo 0.1), so -quick runs a/40."),
     Study("damBreakImpact", "Dam break against a far wall", "wall-probe noise and impact peak between resolutions",
           "tests/validation/damBreakImpact",
           spacings(particles, "spacing", [0.01, 0.0075, 0.005], ["H/30", "H/40", "H/60"]),
