@@ -10,7 +10,7 @@
 #include <vtkPolyData.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
-#include <vtkZLibDataCompressor.h>
+#include <vtkLZ4DataCompressor.h>
 
 #include <algorithm>
 #include <fstream>
@@ -99,7 +99,7 @@ void writePolyData(vtkPolyData& poly, const fs::path& file)
     fs::create_directories(file.parent_path());
     const fs::path temporary = file.string() + ".tmp";
     vtkNew<vtkXMLPolyDataWriter> writer;
-    vtkNew<vtkZLibDataCompressor> compressor;
+    vtkNew<vtkLZ4DataCompressor> compressor;  // a third of zlib's time for files a fifth larger (ParaView 5.5 and later read it)
     writer->SetCompressor(compressor);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();  // raw binary: smaller and faster than base64
