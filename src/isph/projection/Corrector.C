@@ -167,11 +167,7 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(std::size_t i, double dt, Wall
     {
         const unsigned j = supportPairs_.neighbours[q];
         const Vector<Dim> r = predictedDisplacement(i, j);
-        if (j < nf)
-        {
-            gradP += gradientScale_ * volume_[j] * ((*f_.p)[i] + (*f_.p)[j]) * supportPairs_.gradFactor[q] * r;
-            zWater += volume_[j] * supportPairs_.gradFactor[q] * r;
-        }
+        if (j < nf) gradP += gradientScale_ * volume_[j] * ((*f_.p)[i] + (*f_.p)[j]) * supportPairs_.gradFactor[q] * r;
         else
         {
             gradP += wallTerm(q, j, r);
@@ -179,6 +175,10 @@ Vector<Dim> IsphSolver<Dim>::conservativeGradient(std::size_t i, double dt, Wall
         }
     }
     if (zWall.squaredNorm() == 0) return gradP;
+    // The water's z only beside walls (a second pass over a few particles' pairs costs less than
+    // summing it for all: 7% of the corrector).
+    for (std::size_t q = supportPairs_.begin(i); q < supportPairs_.end(i); ++q)
+        if (const unsigned j = supportPairs_.neighbours[q]; j < nf) zWater += volume_[j] * supportPairs_.gradFactor[q] * predictedDisplacement(i, j);
     // The walls' share of the spring, per unit of V0 gradW, and the fraction of it taken out.
     const auto [share, removed] = wallSpringExcess(i, dt, zWater, zWall);
     gradP -= removed * share * zWall;

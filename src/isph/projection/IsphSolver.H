@@ -206,7 +206,8 @@ private:
     Domain<Dim> searchDomain() const;
     void buildSearchCells();  // all_ = water then walls at their positions, binned into cells_
     void refuseCoincidentWater();  // stops with the first pair of water particles at one point
-    // onWall(w, term) receives each wall pair's term V_w (p_i + p_w) grad W of the sum (nullptr: none).
+    // onWall(w, term) receives each wall pair's term V_w (p_i + p_w) grad W of the sum, less its part of
+    // the walls' spring taken out (wallSpringExcess); nullptr: none.
     template<class WallTerm>
     Vector<Dim> conservativeGradient(std::size_t i, double dt, WallTerm&& onWall) const;
     std::pair<double, double> wallSpringExcess(std::size_t i, double dt, const Vector<Dim>& zWater, const Vector<Dim>& zWall) const;
